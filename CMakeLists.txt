@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(ElastonWorkbench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ELASTON_WERROR "Treat warnings as errors" OFF)
+option(ELASTON_BUILD_TESTS "Build the tests" ON)
+option(ELASTON_BUILD_BENCH "Build the benchmarks" ON)
+
+# Warnings for our own targets only (never for third-party headers).
+add_library(elaston_warnings INTERFACE)
+target_compile_options(elaston_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                  -Wno-sign-conversion $<$<BOOL:${ELASTON_WERROR}>:-Werror>)
+
+# -fno-math-errno keeps sqrt inline in the force loop (physics.md); it changes no result.
+# -ffp-contract=off: no fused multiply-add, so -march flags do not change the trajectory.
+add_library(elaston_fastmath INTERFACE)
+target_compile_options(elaston_fastmath INTERFACE -fno-math-errno -ffp-contract=off)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(GSL 2.7 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Layering (DEVELOPERS.md): engine <- stats <- app <- widgets. Each target links only what lies below it;
+# tests/layering checks the include lines and the link interfaces.
+# ELASTON_STATS_ONLY builds stats/ alone (lets the statistics be developed while the engine is in flux).
+option(ELASTON_STATS_ONLY "Build only the stats library, its tests and benchmarks" OFF)
+if(NOT ELASTON_STATS_ONLY)
+  add_subdirectory(engine)
+endif()
+add_subdirectory(stats)
+if(NOT ELASTON_STATS_ONLY)
+  add_subdirectory(app)
+endif()
+
+if(ELASTON_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(ELASTON_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  add_subdirectory(bench)
+endif()

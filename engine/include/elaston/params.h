@@ -1,0 +1,111 @@
+// Everything a run needs besides the sample. Every field has a documented default; validate() rejects
+// a bad value with a message naming it and its accepted range.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+
+#include "elaston/types.h"
+
+namespace elaston {
+
+/// Contact law: F = Kn delta - Gn v_n along the normal (unclamped, as in the letter and LAMMPS
+/// gran/hooke), plus, when mu > 0, a tangential spring Kt xi with Coulomb limit mu |Fn|.
+struct Material {
+  double kn = 1e4;         ///< normal stiffness, (0, inf)
+  double gn = 16.0;        ///< absolute normal dashpot (force per velocity), [0, inf); ignored when restitution > 0
+  double restitution = 0;  ///< if in (0, 1]: derive gn for this sphere-sphere restitution (equal spheres)
+  double density = 1.0;    ///< (0, inf)
+  double mu = 0.0;         ///< Coulomb friction, [0, inf); 0 switches off rotation and contact history
+  double ktOverKn = 2.0 / 7.0;  ///< tangential stiffness ratio, (0, inf); used only when mu > 0
+  double gtOverGn = 0.0;   ///< tangential dashpot ratio, [0, inf); used only when mu > 0
+  double wallKn = 0.0;     ///< sphere-wall stiffness; 0 means "same as kn"; [0, inf)
+  void validate() const;
+};
+
+enum class WallMode {
+  StressControlled,  ///< six free walls loaded by sigma_i * current face area (the letter's method)
+  Fixed,             ///< six rigid walls that do not move
+  None               ///< no walls (open space)
+};
+
+struct WallControl {
+  WallMode mode = WallMode::StressControlled;
+  /// Target principal stresses sigma_x, sigma_y, sigma_z (compression positive), [0, inf).
+  std::array<double, 3> stress = {1.0, 1.0, 1.0};
+  /// The applied stress goes linearly from its start value to the target over rampTime, then holds.
+  double rampTime = 0.0;
+  /// Wall mass = massFactor * (mass of a monolayer of mean spheres covering the initial face), (0, inf).
+  double massFactor = 1.0;
+  /// Wall's own viscous damping (force per velocity), [0, inf) ...
+  double damping = 0.0;
+  /// ... plus dampingRatio * 2 sqrt(M_wall kn), [0, inf): a ratio against the wall resting on one
+  /// contact spring, so that it scales with the wall mass and the stiffness.
+  double dampingRatio = 0.0;
+  void setHydrostatic(double p) { stress = {p, p, p}; }
+  void validate() const;
+};
+
+enum class Relaxation {
+  Dashpot,  ///< contact dashpots only (the letter)
+  Viscous,  ///< plus global viscous damping F -= c m v, c = 2 zeta omega0
+  Local,    ///< plus Cundall local damping a_i *= 1 - lambda sign(F_i v_i)
+  Fire      ///< FIRE minimiser (Bitzek et al. 2006) on spheres and walls
+};
+const char* relaxationName(Relaxation r);
+
+struct RelaxationParams {
+  Relaxation method = Relaxation::Fire;
+  double viscousZeta = 0.05;  ///< Viscous: damping ratio against omega0 = sqrt(kn / m_mean), [0, inf)
+  double localLambda = 0.7;   ///< Local: Cundall's lambda, [0, 1)
+  // FIRE (Bitzek et al. 2006)
+  int fireNMin = 5;
+  double fireFInc = 1.1, fireFDec = 0.5, fireAlpha0 = 0.1, fireFAlpha = 0.99;
+  double fireDtMaxFactor = 3.0;  ///< dt_max = factor * dt0, [1, 10]
+  void validate() const;
+};
+
+/// A run is at static equilibrium when all three measures are below their tolerances and the applied
+/// stress has reached its target.
+struct Tolerances {
+  double unbalancedForce = 1e-3;  ///< mean |net force| / mean |contact force|
+  double kineticRatio = 1e-4;     ///< E_kin / E_elastic
+  double wallStress = 1e-2;       ///< max_i |sigma_wall_i - target_i| / target_i (stress-controlled walls)
+  int checkInterval = 50;         ///< steps between checks, [1, 1e6]
+  std::int64_t maxSteps = 2'000'000;
+  void validate() const;
+};
+
+struct IntegrationParams {
+  /// dt = dtFactor * sqrt(m_min / k_max) unless dt > 0 is given. With the letter's Kn = 1e4 and
+  /// m = pi/6 this gives 1.09e-3 at 0.15 (the letter used 1e-3). Velocity Verlet is stable for
+  /// omega_max dt < 2; a sphere with 12 contacts has omega_max^2 <~ 8 k / m, so the limit is ~0.7.
+  double dtFactor = 0.15;  ///< (0, 0.7]
+  double dt = 0.0;         ///< fixed time step if > 0
+  double skin = 0.1;       ///< Verlet skin in mean diameters, (0, 2]
+  /// Number of lanes the force loop is split into. The result depends on lanes (a fixed parameter of a
+  /// run) and never on the number of threads that execute them.
+  int lanes = 1;  ///< [1, 64]
+  /// Spatially sort spheres by cell when the simulation is created (cache locality).
+  bool sortSpheres = true;
+  Vec3 gravity{0, 0, 0};
+  /// Book the energy taken by each dissipation mechanism exactly (costs a second force array in the
+  /// frictionless hot loop). Off: the dashpot share is not booked and the energy check of a blow-up
+  /// is skipped; the trajectory is the same bit for bit.
+  bool exactEnergyBooks = true;
+  /// Keep a restore point every this many steps (blow-ups roll back to it), [1, inf).
+  std::int64_t checkpointInterval = 5000;
+  void validate() const;
+};
+
+struct SimulationConfig {
+  Material material;
+  WallControl walls;
+  RelaxationParams relaxation;
+  Tolerances tolerances;
+  IntegrationParams integration;
+  void validate() const;
+};
+
+}  // namespace elaston

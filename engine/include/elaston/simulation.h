@@ -1,0 +1,121 @@
+// The DEM of the true triaxial test: spheres, six walls, linear spring-dashpot contacts.
+//
+// A step is staged: (1) half kick + drift, (2) neighbour rebuild when some sphere moved more than half
+// the skin, (3) contact forces (the hot loop, split into fixed lanes), (4) wall forces and loads,
+// (5) second half kick with the relaxation method, (6) FIRE update. Each stage is timed into Profile.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "elaston/executor.h"
+#include "elaston/observables.h"
+#include "elaston/params.h"
+#include "elaston/sample.h"
+#include "elaston/state.h"
+
+namespace elaston {
+namespace detail {
+struct ChunkSums;
+struct KickBooks;
+}  // namespace detail
+
+/// Immutable picture of the simulation for a viewer: cheap to take between steps, safe to hand to
+/// another thread. Positions and radii are in sample-id order.
+struct Snapshot {
+  std::vector<Vec3> positions;
+  std::vector<double> radii;
+  std::vector<Elaston> elastons;
+  Observables observables;
+};
+
+enum class RunStatus { Running, Converged, StepLimit, BlewUp, Cancelled };
+const char* runStatusName(RunStatus s);
+
+struct RunResult {
+  RunStatus status = RunStatus::Running;
+  std::int64_t steps = 0;   ///< steps taken by this call
+  double wallSeconds = 0;
+  std::string message;      ///< for BlewUp: the cause and the likely fix
+  Observables final;
+};
+
+struct Profile {
+  double integrate = 0, neighbors = 0, forces = 0, walls = 0, fire = 0, checks = 0;  ///< seconds
+};
+
+class Simulation {
+ public:
+  /// Validates the configuration and the sample (throws InvalidParameter) and sets up walls and lists.
+  Simulation(const Sample& sample, const SimulationConfig& config, std::uint64_t sampleSeed = 0);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Parallelism is injected; nullptr means serial. The executor must outlive the simulation.
+  void setExecutor(Executor* executor);
+
+  /// Advances up to n steps; stops early (and rolls back to the last good state) on a blow-up.
+  RunResult advance(std::int64_t n);
+  /// Runs until static equilibrium, the step limit, a blow-up, or until `progress` returns false
+  /// (called after every check with the current observables).
+  RunResult relax(const std::function<bool(const Observables&)>& progress = {});
+
+  /// Live parameter changes (the GUI does this). Stresses start a new ramp from the current applied
+  /// value; a new Kn re-derives the automatic time step at once and books the change in stored energy.
+  void setTargetStress(const std::array<double, 3>& sigma);
+  void setKn(double kn);
+
+  Observables observables() const;
+  bool atEquilibrium(const Observables& o) const;
+  std::vector<Elaston> elastons() const;
+  std::shared_ptr<const Snapshot> snapshot() const;
+
+  const State& state() const { return s_; }
+  State saveState() const { return s_; }
+  /// Restores a state saved from a simulation of the same build; continues bit for bit.
+  void restoreState(const State& state);
+
+  const SimulationConfig& config() const { return s_.config; }
+  std::int64_t sphereCount() const { return static_cast<std::int64_t>(s_.x.size()); }
+  bool frictional() const { return s_.config.material.mu > 0; }
+  const Profile& profile() const { return profile_; }
+  /// A 64-bit hash of positions, velocities, walls and time (determinism tests).
+  std::uint64_t stateHash() const;
+
+  /// dt = dtFactor * sqrt(m_min / k_max) for a configuration and radii/densities.
+  static double automaticTimeStep(const SimulationConfig& c, double minMass);
+
+ private:
+  struct Impl;
+  void stepOnce();
+  std::optional<std::string> checkHealth(const Observables& o) const;
+  double currentAppliedStress(int axis, double t) const;
+  void restoreDerived_();
+  void partition_();
+  void computeForces_(bool book);
+  void pairStage_(bool book);
+  double wallLoad_(int w, double t) const;
+  double faceArea_(int axis) const;
+  double elasticEnergy_() const;
+  template <class F>
+  void lanes_(F&& task);
+  void reduceChunk_(std::int32_t i0, std::int32_t i1, detail::ChunkSums& cs);
+  void wallHalfKick_(double h, detail::KickBooks& kb);
+  void book_(const detail::KickBooks& kb);
+  void fireUpdate_(double power, double f2, double v2, double t2s, double w2, double wallF2, double wallV2,
+                   double keBefore);
+
+  State s_;
+  std::unique_ptr<Impl> impl_;  // scratch buffers (lane force buffers), not part of the state
+  Executor* exec_ = nullptr;
+  SerialExecutor serial_;
+  Profile profile_;
+  State checkpoint_;
+  bool haveCheckpoint_ = false;
+};
+
+}  // namespace elaston

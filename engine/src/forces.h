@@ -1,0 +1,37 @@
+// Contact force kernels: the hot loop of the engine.
+#pragma once
+
+#include <array>
+
+#include "elaston/state.h"
+
+namespace elaston::detail {
+
+struct ContactParams {
+  double kn = 0, gn = 0, kw = 0, kt = 0, gt = 0, mu = 0, dt = 0;
+};
+
+/// Frictionless sphere-sphere forces of pairs [b, e) of the list, added into F. Returns the energy the
+/// dashpots took during this step (gn v_n^2 dt summed over contacts).
+/// The loop has no data-dependent branch: non-touching pairs add a zero force (select, not if),
+/// which measured faster than branching once the list holds ~30% non-contacts.
+/// With FD != nullptr the dashpot share of each force is also added into FD (exact energy books).
+void pairForcesFrictionless(const State& s, std::int32_t b, std::int32_t e, Vec3* __restrict F,
+                            Vec3* __restrict FD, const ContactParams& p);
+
+/// Frictional sphere-sphere forces and torques of pairs [b, e); advances the tangential history by
+/// one step when `advance` (a time step), else evaluates the forces of the current springs as they are.
+/// The dashpot share goes also into FD and the tangential share into FT.
+void pairForcesFrictional(State& s, std::int32_t b, std::int32_t e, Vec3* F, Vec3* T, Vec3* FD, Vec3* FT,
+                          const ContactParams& p, bool advance);
+
+struct WallAccum {
+  std::array<double, 6> force{};      ///< contact force on each wall along +axis
+  std::array<double, 6> dashForce{};  ///< the dashpots' share of it
+};
+
+/// Sphere-wall forces (frictionless walls) for the candidates with index in [i0, i1), added into F.
+void wallForces(const State& s, std::int32_t i0, std::int32_t i1, Vec3* F, Vec3* FD, WallAccum& acc,
+                const ContactParams& p);
+
+}  // namespace elaston::detail

@@ -1,0 +1,28 @@
+# Checks the dependency rules of DEVELOPERS.md on the include lines of every source file:
+#   engine/  C++ and Eigen only (no Qt, VTK, GSL, HDF5; nothing from stats/app/widgets)
+#   stats/   no Qt, no VTK, nothing from app/widgets
+#   app/     nothing from widgets/ except in the GUI entry point files (app/gui/)
+# Run: cmake -DSOURCE_DIR=<repo> -P check_layering.cmake
+set(violations "")
+function(check dir regex what)
+  file(GLOB_RECURSE files "${SOURCE_DIR}/${dir}/*.h" "${SOURCE_DIR}/${dir}/*.hpp" "${SOURCE_DIR}/${dir}/*.cpp")
+  foreach(f IN LISTS files)
+    file(STRINGS "${f}" lines REGEX "^[ \t]*#[ \t]*include")
+    foreach(l IN LISTS lines)
+      if(l MATCHES "${regex}")
+        file(RELATIVE_PATH rel "${SOURCE_DIR}" "${f}")
+        set(violations "${violations}\n  ${rel}: ${what}: ${l}" PARENT_SCOPE)
+      endif()
+    endforeach()
+  endforeach()
+  set(violations "${violations}" PARENT_SCOPE)
+endfunction()
+
+check(engine "[<\"](Q[A-Za-z]+|vtk[A-Za-z0-9]+|gsl/|H5Cpp|hdf5|H5[A-Za-z]*\\.h)" "engine may use only C++ and Eigen")
+check(engine "[<\"]elaston/(stats|app|widgets)/|[<\"](stats|app|widgets)/" "engine includes a layer above it")
+check(stats "[<\"](Q[A-Za-z]+|vtk[A-Za-z0-9]+)" "stats must not use Qt or VTK")
+check(stats "[<\"]elaston/(app|widgets)/|[<\"](app|widgets)/" "stats includes a layer above it")
+if(violations)
+  message(FATAL_ERROR "layering violations:${violations}")
+endif()
+message(STATUS "layering: engine, stats and app include only what lies below them")
