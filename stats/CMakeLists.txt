@@ -10,6 +10,12 @@ add_library(elaston_stats STATIC
   src/energy_laws.cpp
   src/rng.cpp
   src/sampling.cpp
+  src/model.cpp
+  src/be_likelihood.cpp
+  src/ml_be.cpp
+  src/ml_simple.cpp
+  src/histogram.cpp
+  src/histogram_fit.cpp
 )
 target_include_directories(elaston_stats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -751,6 +751,23 @@ void Simulation::setKn(double kn) {
   s_.ledger.injected += elasticEnergy_() - before;
 }
 
+void Simulation::setVelocities(const std::vector<Vec3>& bySampleId) {
+  if (bySampleId.size() != s_.v.size())
+    throw InvalidParameter("setVelocities: " + std::to_string(bySampleId.size()) + " velocities for " +
+                           std::to_string(s_.v.size()) + " spheres; accepted: one per sphere");
+  double before = 0, after = 0;
+  for (std::size_t i = 0; i < s_.v.size(); ++i) {
+    const Vec3& nv = bySampleId[s_.id[i]];
+    if (!std::isfinite(nv.x + nv.y + nv.z))
+      throw InvalidParameter("setVelocities: the velocity of sphere " + std::to_string(s_.id[i]) + " is not finite");
+    before += 0.5 * norm2(s_.v[i]) / s_.invMass[i];
+    s_.v[i] = nv;
+    after += 0.5 * norm2(nv) / s_.invMass[i];
+  }
+  s_.ledger.injected += after - before;
+  computeForces_(false);  // dashpot forces follow the new velocities
+}
+
 // ---------------------------------------------------------------------------------------------
 // Observables.
 

@@ -16,3 +16,7 @@ endfunction()
 
 elaston_stats_test(test_polylog)
 elaston_stats_test(test_distributions)
+elaston_stats_test(test_sampling)
+elaston_stats_test(test_be_likelihood)
+# White-box test of an internal header.
+target_include_directories(test_be_likelihood PRIVATE ${PROJECT_SOURCE_DIR}/stats/src)

@@ -68,6 +68,9 @@ class Simulation {
   /// value; a new Kn re-derives the automatic time step at once and books the change in stored energy.
   void setTargetStress(const std::array<double, 3>& sigma);
   void setKn(double kn);
+  /// Sets every sphere's velocity (sample-id order; size must equal the sphere count). The applied
+  /// energy is booked as injected, so the ledger stays closed.
+  void setVelocities(const std::vector<Vec3>& bySampleId);
 
   Observables observables() const;
   bool atEquilibrium(const Observables& o) const;
