@@ -1,4 +1,5 @@
 // Bose-Einstein energy law (distributions.h).
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -13,6 +14,16 @@ namespace elaston::stats {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kLn2 = 0.69314718055994530942;
+
+// k^{-3/2} for the mixture series (std::pow is the cost of the series otherwise).
+double invK32(int k) {
+  static const auto table = [] {
+    std::array<double, 257> t{};
+    for (std::size_t j = 1; j < t.size(); ++j) t[j] = std::pow(static_cast<double>(j), -1.5);
+    return t;
+  }();
+  return k < 257 ? table[static_cast<std::size_t>(k)] : std::pow(static_cast<double>(k), -1.5);
+}
 
 // Integral over [0, T] of t^2 / (t^2 + x), accurate for every T, x >= 0 (series when T << sqrt(x)).
 double poleIntegral(double t, double x) {
@@ -80,7 +91,7 @@ double BoseEinsteinEnergy::cdfImpl(double u, bool upper) const {
     double sum = 0.0;
     double zk = 1.0;  // z^{k-1}
     for (int k = 1; k < 100000; ++k) {
-      const double wk = zk * std::pow(static_cast<double>(k), -1.5);
+      const double wk = zk * invK32(k);
       const double term = wk * (wantUpper ? detail::gammaQ32(k * u) : detail::gammaP32(k * u));
       sum += term;
       zk *= z;

@@ -1,0 +1,98 @@
+#pragma once
+/// \file histogram_fit.h
+/// The letter's method: weighted nonlinear least squares of a law to histogram densities (GSL
+/// gsl_multifit_nlinear, trust-region Levenberg-Marquardt), and its two-step procedure.
+///
+/// Model: y_i = A * P(bin i) where P is the NORMALISED law (distributions.h) and A an amplitude (~1 when
+/// the law describes all the data; the letter's own proportionality constant is reported as
+/// letterAmplitude). Parameters inside the fit: A, ln beta and theta = ln(-mu), so beta > 0 and mu < 0
+/// hold by construction. Weights 1/sigma_i^2 with Poisson sigma_i (see HistogramWeights); bins are first
+/// merged to >= minCount counts (no empty bin ever enters). Errors: covariance (J^T W J)^-1 scaled by
+/// chi2/dof, i.e. parameter errors scaled by sqrt(chi2/dof), then transformed to (A, beta, mu).
+/// R^2 = 1 - SS_res / SS_tot on the (unweighted) densities, as the letter quotes it; note that R^2 close to 1
+/// does not discriminate BE from MB (physics.md): use chi2/dof and the unbinned fits of ml_fit.h.
+///
+/// BinModel::Integrated compares each bin with the law's average over the bin, (cdf(hi) - cdf(lo)) /
+/// width: unbiased for any bin width. BinModel::Center evaluates the pdf at the bin center (what a quick
+/// fit does; biased where the pdf is curved on the scale of a bin, e.g. the E^-1/2 peak when mu -> 0-).
+///
+/// Boundaries: if x = -beta mu ends below 1e-6 the fit has run to mu -> 0- (`muAtBound`; the law changes
+/// on the energy scale x / beta, far below any bin); above 20 the BE law equals MB to exp(-20) and the
+/// fit has run to mu -> -inf (`degenerateToMB`). Then muError is NaN, the errors of (A, beta) are given
+/// at fixed mu, and the message says so; ok stays true (the bound is an answer, not a failure).
+/// Bad input (an empty histogram, fewer usable bins than parameters + 1, kn missing for force fits,
+/// a model not supported) throws InvalidInput; a fit that does not converge returns ok == false.
+
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+
+#include "elaston/stats/histogram.h"
+#include "elaston/stats/model.h"
+
+namespace elaston::stats {
+
+enum class FitVariable { Energy, Force };
+enum class BinModel { Integrated, Center };
+/// Observed: sigma_i from the observed counts (Neyman chi2, the letter's; biased: bins that fluctuate down
+/// get too much weight, ~1.4 sigma on beta for 1e5 energies in 200 bins). Model (default): the fit is
+/// then repeated with sigma_i^2 from the counts the fitted law predicts until the weights settle
+/// (iteratively reweighted least squares, whose fixed point is the binned Poisson likelihood estimate).
+enum class HistogramWeights { Model, Observed };
+
+struct HistogramFitOptions {
+  FitVariable variable = FitVariable::Energy;
+  double kn = std::numeric_limits<double>::quiet_NaN();  ///< spring stiffness; required for Force
+  BinModel binModel = BinModel::Integrated;
+  HistogramWeights weights = HistogramWeights::Model;
+  std::size_t minCount = 5;  ///< merge adjacent bins until each holds at least this many counts (>= 1)
+  int maxIterations = 500;
+};
+
+struct HistogramFit {
+  ModelKind model = ModelKind::BoseEinstein;
+  FitVariable variable = FitVariable::Energy;
+  bool ok = false;
+  std::string message;
+  int iterations = 0;
+  bool amplitudeOnly = false;  ///< beta and mu were fixed (second step of the letter's procedure)
+  static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  double amplitude = nan, amplitudeError = nan;  ///< A multiplying the normalised law
+  /// The letter's constant C in P(E) = C sqrt(E) / (exp(beta (E - mu)) - 1) (force: C F^2 / (...);
+  /// MB: C sqrt(E) exp(-beta E)), C = A times the law's normalisation.
+  double letterAmplitude = nan, letterAmplitudeError = nan;
+  double beta = nan, betaError = nan;
+  double mu = nan, muError = nan;  ///< NaN for MB
+  /// Covariance of (A, beta, mu) scaled by chi2/dof (MB: the mu row/column is NaN; amplitudeOnly: only
+  /// (0,0)).
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Constant(nan);
+  double chi2 = nan;
+  std::size_t dof = 0;
+  double chi2PerDof = nan;
+  double errorScale = nan;  ///< sqrt(chi2/dof), already applied to the errors
+  double rSquared = nan;
+  std::size_t binsUsed = 0;
+  bool muAtBound = false;
+  bool degenerateToMB = false;
+};
+
+/// Fits BE (A, beta, mu) or MB (A, beta) to the histogram of energies or (options.variable = Force,
+/// options.kn given) of forces. ModelKind::Gamma is not a histogram model here (InvalidInput).
+HistogramFit fitHistogram(const Histogram& histogram, ModelKind model,
+                          const HistogramFitOptions& options = {});
+
+/// Only the amplitude free, beta (and mu for BE) fixed: a linear weighted least-squares problem, solved
+/// exactly. mu is ignored for MB.
+HistogramFit fitHistogramAmplitude(const Histogram& histogram, ModelKind model, double beta, double mu,
+                                   const HistogramFitOptions& options = {});
+
+/// The letter's two steps: fit the force histogram for (A, beta, mu), then the energy histogram with
+/// beta and mu fixed and only the amplitude free.
+struct LetterProcedureFit {
+  HistogramFit forceFit;
+  HistogramFit energyFit;
+};
+LetterProcedureFit fitLetterProcedure(const Histogram& forces, const Histogram& energies, ModelKind model,
+                                      double kn, HistogramFitOptions options = {});
+
+}  // namespace elaston::stats
