@@ -15,7 +15,13 @@ add_library(elaston_stats STATIC
   src/ml_be.cpp
   src/ml_simple.cpp
   src/histogram.cpp
+  src/nlls.cpp
   src/histogram_fit.cpp
+  src/model_comparison.cpp
+  src/bootstrap.cpp
+  src/tail_fit.cpp
+  src/regression.cpp
+  src/ensemble.cpp
 )
 target_include_directories(elaston_stats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -52,7 +52,7 @@ std::size_t autoBinCount(std::span<const double> values, double lo, double hi, s
   double bins;
   if (iqr > 0.0) {
     const double h = 2.0 * iqr / std::cbrt(static_cast<double>(n));
-    bins = std::ceil((hi - lo) / h);
+    bins = std::ceil((hi - lo) / h - 1e-9);  // a ratio within rounding of an integer adds no bin
   } else {
     bins = std::ceil(std::log2(static_cast<double>(n))) + 1.0;
   }

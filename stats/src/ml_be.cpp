@@ -185,7 +185,8 @@ BoseEinsteinMlFit fitBoseEinsteinMl(std::span<const double> energies, const MlOp
   }
   fit.ok = true;
   const double lnLMax = best.ev.logL;
-  fit.lrAgainstMB = std::max(0.0, 2.0 * (lnLMax - lnLMB));
+  // At s = 1 the BE likelihood is the MB likelihood (only the summation order differs): exactly 0 there.
+  fit.lrAgainstMB = best.s >= 1.0 ? 0.0 : std::max(0.0, 2.0 * (lnLMax - lnLMB));
   fit.degenerateToMB = fit.lrAgainstMB < kCrit95;
 
   // Observed information in (a, s).

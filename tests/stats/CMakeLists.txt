@@ -20,3 +20,8 @@ elaston_stats_test(test_sampling)
 elaston_stats_test(test_be_likelihood)
 # White-box test of an internal header.
 target_include_directories(test_be_likelihood PRIVATE ${PROJECT_SOURCE_DIR}/stats/src)
+elaston_stats_test(test_histogram)
+elaston_stats_test(test_ml_fit)
+# 100 repeats x 1e5 energies per parameter set (~3-5 s each): labelled slow.
+elaston_stats_test(test_recovery SLOW)
+elaston_stats_test(test_histogram_fit)

@@ -16,10 +16,12 @@
 /// width: unbiased for any bin width. BinModel::Center evaluates the pdf at the bin center (what a quick
 /// fit does; biased where the pdf is curved on the scale of a bin, e.g. the E^-1/2 peak when mu -> 0-).
 ///
-/// Boundaries: if x = -beta mu ends below 1e-6 the fit has run to mu -> 0- (`muAtBound`; the law changes
-/// on the energy scale x / beta, far below any bin); above 20 the BE law equals MB to exp(-20) and the
-/// fit has run to mu -> -inf (`degenerateToMB`). Then muError is NaN, the errors of (A, beta) are given
-/// at fixed mu, and the message says so; ok stays true (the bound is an answer, not a failure).
+/// Boundaries (BE), decided like the unbinned fit's: the fit is repeated with mu held at its bound 0- and
+/// at its MB limit -inf (same weights); if chi2 rises by less than 2.706 chi2/dof (one-sided 95%), the
+/// bound is not excluded and `muAtBound` / `degenerateToMB` is set (deltaChi2MuZero / deltaChi2MB give the
+/// rises). The flags are also set when x = -beta mu itself ends below 1e-6 or above 20 (the fit ran to the
+/// bound). Then muError is NaN, the errors of (A, beta) are given at fixed mu, and the message says so;
+/// ok stays true (the bound is an answer, not a failure).
 /// Bad input (an empty histogram, fewer usable bins than parameters + 1, kn missing for force fits,
 /// a model not supported) throws InvalidInput; a fit that does not converge returns ok == false.
 
@@ -74,6 +76,8 @@ struct HistogramFit {
   std::size_t binsUsed = 0;
   bool muAtBound = false;
   bool degenerateToMB = false;
+  double deltaChi2MuZero = nan;  ///< chi2(mu = 0) - chi2 (BE; computed when x is within ~5 sigma of 0)
+  double deltaChi2MB = nan;      ///< chi2(MB limit) - chi2 (BE; computed when sigma_x > 0.2)
 };
 
 /// Fits BE (A, beta, mu) or MB (A, beta) to the histogram of energies or (options.variable = Force,

@@ -1,0 +1,100 @@
+// compareModels (model_comparison.h).
+#include "elaston/stats/model_comparison.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "validate.h"
+
+namespace elaston::stats {
+namespace {
+
+ModelScore scoreOf(ModelKind model, bool ok, const FitQuality& q, std::string note) {
+  ModelScore s;
+  s.model = model;
+  s.ok = ok;
+  s.parameters = q.parameters;
+  s.logLikelihood = q.logLikelihood;
+  s.aicc = q.aicc;
+  s.bic = q.bic;
+  s.ks = q.ks;
+  s.note = std::move(note);
+  return s;
+}
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+ModelComparison compareModels(std::span<const double> energies, const MlOptions& options) {
+  ModelComparison c;
+  c.boseEinstein = fitBoseEinsteinMl(energies, options);
+  c.maxwellBoltzmann = fitMaxwellBoltzmannMl(energies, options);
+  c.gamma = fitGammaMl(energies, options);
+  c.beAtBoundary = c.boseEinstein.atBoundary;
+  c.beDegenerateToMB = c.boseEinstein.degenerateToMB;
+
+  std::string beNote = "k = 2 (beta, mu)";
+  if (c.boseEinstein.atBoundary)
+    beNote += "; mu at its bound 0- (still counted: the bound was reached by fitting), mu > " +
+              detail::fmt(c.boseEinstein.muLowerLimit95) + " at 95%";
+  if (c.boseEinstein.degenerateToMB)
+    beNote +=
+        "; BE indistinguishable from its MB limit (mu -> -inf): same likelihood as MB within 1.35, so "
+        "AICc/BIC rightly charge BE for the extra parameter";
+  if (!c.boseEinstein.ok) beNote += "; fit failed: " + c.boseEinstein.message;
+  std::string gNote = "k = 2 (shape, rate); MB is the special case shape = 3/2";
+  if (c.gamma.ok)
+    gNote += " (fitted shape " + detail::fmt(c.gamma.shape) + " +- " + detail::fmt(c.gamma.shapeError) + ")";
+  else
+    gNote += "; fit failed: " + c.gamma.message;
+  c.scores.push_back(scoreOf(ModelKind::BoseEinstein, c.boseEinstein.ok, c.boseEinstein.quality, beNote));
+  c.scores.push_back(scoreOf(ModelKind::MaxwellBoltzmann, c.maxwellBoltzmann.ok, c.maxwellBoltzmann.quality,
+                             "k = 1 (beta)"));
+  c.scores.push_back(scoreOf(ModelKind::Gamma, c.gamma.ok, c.gamma.quality, gNote));
+
+  double minAicc = HUGE_VAL, minBic = HUGE_VAL;
+  for (const ModelScore& s : c.scores) {
+    if (!s.ok) continue;
+    if (s.aicc < minAicc) {
+      minAicc = s.aicc;
+      c.bestByAicc = s.model;
+    }
+    if (s.bic < minBic) {
+      minBic = s.bic;
+      c.bestByBic = s.model;
+    }
+  }
+  double wsum = 0.0;
+  for (ModelScore& s : c.scores) {
+    if (!s.ok) continue;
+    s.deltaAicc = s.aicc - minAicc;
+    s.deltaBic = s.bic - minBic;
+    s.akaikeWeight = std::exp(-0.5 * s.deltaAicc);
+    wsum += s.akaikeWeight;
+  }
+  double secondAicc = HUGE_VAL;
+  for (ModelScore& s : c.scores) {
+    if (!s.ok) continue;
+    s.akaikeWeight /= wsum;
+    if (s.model != c.bestByAicc) secondAicc = std::min(secondAicc, s.deltaAicc);
+  }
+  c.summary = std::string("AICc prefers ") + toString(c.bestByAicc) +
+              " (next model dAICc = " + fixed(secondAicc, 2) + "); BIC prefers " + toString(c.bestByBic) +
+              ".";
+  if (c.beAtBoundary)
+    c.summary += " The BE fit has mu at its bound 0-: report the one-sided limit, not an error.";
+  if (c.beDegenerateToMB) c.summary += " The BE fit runs to mu -> -inf: BE adds nothing to MB on these data.";
+  c.summary += " KS distances (fitted parameters; use bootstrapGoodnessOfFit for p-values): BE " +
+               detail::fmt(c.scores[0].ks) + ", MB " + detail::fmt(c.scores[1].ks) + ", gamma " +
+               detail::fmt(c.scores[2].ks) + ".";
+  return c;
+}
+
+}  // namespace elaston::stats

@@ -1,0 +1,52 @@
+#pragma once
+// Internal: the weighted least-squares machinery behind histogram_fit.h (GSL gsl_multifit_nlinear).
+
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "elaston/stats/histogram.h"
+#include "elaston/stats/histogram_fit.h"
+
+namespace elaston::stats::detail {
+
+/// Non-empty, merged bins as fit data.
+struct FitBins {
+  std::vector<double> lo, hi, center, y, sigma;
+  std::vector<double> invNW;  // 1 / (N width): Var(density) = expected density * invNW (Poisson)
+  std::size_t size() const { return y.size(); }
+};
+FitBins usableBins(const Histogram& h, std::size_t minCount);
+
+/// A least-squares problem. Parameters: (A, ln beta, theta = ln(-mu)) for BE with free mu; (A, ln beta)
+/// for MB or for BE with x = -beta mu fixed at fixedX (fixedX = +inf is the MB limit).
+struct NllsProblem {
+  ModelKind model = ModelKind::BoseEinstein;
+  FitVariable variable = FitVariable::Energy;
+  double kn = 0.0;
+  BinModel binModel = BinModel::Integrated;
+  FitBins bins;
+  double fixedX = std::numeric_limits<double>::quiet_NaN();
+  std::size_t parameterCount() const;
+  double beta(const std::vector<double>& p) const;
+  double x(const std::vector<double>& p) const;  // +inf for MB
+};
+
+/// The normalised law averaged over (or sampled in) each bin.
+void binShape(const NllsProblem& p, double beta, double x, std::vector<double>& out);
+double weightedChi2(const NllsProblem& p, double a, const std::vector<double>& shape);
+
+struct NllsRun {
+  int status = 0;  // GSL status
+  int iterations = 0;
+  std::vector<double> params;
+  std::vector<double> jacobian;    // weighted, n x p row-major, at the solution
+  std::vector<double> covariance;  // (J^T W J)^-1 from gsl_multifit_nlinear_covar, p x p (unscaled)
+  int covarianceStatus = 0;
+};
+
+/// Trust-region LM from `start`. With reweight, after the first solution the sigmas of p.bins are reset
+/// to the Poisson values the fitted law predicts and the fit repeated until the weights settle (IRLS).
+NllsRun runNlls(NllsProblem& p, const std::vector<double>& start, bool reweight, int maxIterations);
+
+}  // namespace elaston::stats::detail

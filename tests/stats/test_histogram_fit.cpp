@@ -1,0 +1,170 @@
+// The letter's method: weighted NLLS on histograms, its two-step procedure, and what it can and cannot tell.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "elaston/stats/distributions.h"
+#include "elaston/stats/errors.h"
+#include "elaston/stats/histogram.h"
+#include "elaston/stats/histogram_fit.h"
+#include "elaston/stats/polylog.h"
+#include "elaston/stats/rng.h"
+#include "elaston/stats/sampling.h"
+
+namespace es = elaston::stats;
+
+namespace {
+
+// A noise-free "sample": the n quantiles at (i + 1/2)/n. Every bin holds its expected count to +-1, so
+// a correct fit must return the law's parameters to ~1/n (an analytic case for the fitting machinery).
+template <class Law>
+std::vector<double> quantileSample(const Law& law, std::size_t n) {
+  std::vector<double> v(n);
+  for (std::size_t i = 0; i < n; ++i)
+    v[i] = law.quantile((static_cast<double>(i) + 0.5) / static_cast<double>(n));
+  return v;
+}
+
+TEST(HistogramFit, NoiseFreeHistogramGivesBackTheParameters) {
+  const es::BoseEinsteinEnergy truth(5.13, -0.0056);
+  const auto e = quantileSample(truth, 200000);
+  es::HistogramOptions ho;
+  ho.bins = 60;
+  ho.lo = 0.0;
+  ho.hi = 2.0;
+  const auto f = es::fitHistogram(es::Histogram::fromData(e, ho), es::ModelKind::BoseEinstein);
+  ASSERT_TRUE(f.ok) << f.message;
+  EXPECT_NEAR(f.beta, 5.13, 2e-3 * 5.13);
+  EXPECT_NEAR(f.mu, -0.0056, 0.02 * 0.0056);
+  EXPECT_NEAR(f.amplitude, 1.0, 1e-3);
+  EXPECT_LT(f.chi2PerDof, 0.05);  // no Poisson noise at all
+  EXPECT_GT(f.rSquared, 0.99999);
+  // The letter's proportionality constant C = A beta^(3/2) / (Gamma(3/2) Li_{3/2}(e^{beta mu})).
+  const double c =
+      f.amplitude * std::pow(f.beta, 1.5) / (0.88622692545275801365 * es::polylogNegExp(1.5, -f.beta * f.mu));
+  EXPECT_NEAR(f.letterAmplitude / c, 1.0, 1e-12);
+}
+
+TEST(HistogramFit, BinCenterEvaluationIsBiasedWhereThePdfIsCurved) {
+  // The letter-style shortcut P(center) is biased near the E^-1/2-like peak at small E; the bin average
+  // (cdf difference) is not. Same noise-free histogram, coarse bins.
+  const es::BoseEinsteinEnergy truth(5.13, -0.0056);
+  const auto e = quantileSample(truth, 200000);
+  es::HistogramOptions ho;
+  ho.bins = 30;
+  ho.lo = 0.0;
+  ho.hi = 2.0;
+  const auto h = es::Histogram::fromData(e, ho);
+  es::HistogramFitOptions center;
+  center.binModel = es::BinModel::Center;
+  const auto fc = es::fitHistogram(h, es::ModelKind::BoseEinstein, center);
+  const auto fi = es::fitHistogram(h, es::ModelKind::BoseEinstein);
+  ASSERT_TRUE(fc.ok && fi.ok);
+  EXPECT_GT(std::fabs(fc.mu / -0.0056 - 1.0), 0.2);  // > 20% off
+  EXPECT_LT(std::fabs(fi.mu / -0.0056 - 1.0), 0.02);
+}
+
+TEST(HistogramFit, LettersTwoStepProcedureOnBoseEinsteinData) {
+  const double kn = 1e4;
+  es::Rng rng(31);
+  const auto e = es::sampleBoseEinstein(es::BoseEinsteinEnergy(5.13, -0.0056), 100000, rng);
+  const auto hf = es::Histogram::fromData(es::forcesFromEnergies(e, kn));
+  const auto he = es::Histogram::fromData(e);
+  const auto be = es::fitLetterProcedure(hf, he, es::ModelKind::BoseEinstein, kn);
+  ASSERT_TRUE(be.forceFit.ok && be.energyFit.ok) << be.forceFit.message << " / " << be.energyFit.message;
+  EXPECT_EQ(be.forceFit.variable, es::FitVariable::Force);
+  EXPECT_NEAR(be.forceFit.beta, 5.13, 3 * be.forceFit.betaError);
+  EXPECT_NEAR(be.forceFit.mu, -0.0056, 3 * be.forceFit.muError);
+  EXPECT_TRUE(be.energyFit.amplitudeOnly);
+  EXPECT_EQ(be.energyFit.beta, be.forceFit.beta);  // fixed, not refitted
+  EXPECT_NEAR(be.energyFit.amplitude, 1.0, 3 * be.energyFit.amplitudeError + 2e-3);
+  EXPECT_GT(be.energyFit.rSquared, 0.999);  // the letter's "R^2 = 0.999"
+  EXPECT_NEAR(be.energyFit.chi2PerDof, 1.0, 0.3);
+  // MB fitted the same way: chi2/dof shows the misfit that R^2 hides.
+  const auto mb = es::fitLetterProcedure(hf, he, es::ModelKind::MaxwellBoltzmann, kn);
+  ASSERT_TRUE(mb.forceFit.ok && mb.energyFit.ok);
+  EXPECT_GT(mb.forceFit.chi2PerDof, 20.0);
+  EXPECT_GT(mb.energyFit.chi2PerDof, 20.0);
+  EXPECT_TRUE(std::isnan(mb.forceFit.mu));
+}
+
+TEST(HistogramFit, RSquaredDoesNotDiscriminateButChi2Does) {
+  // physics.md: R^2 near 1 does not tell BE from MB. On BE data with beta mu = -2 (close to MB) both
+  // laws reach R^2 > 0.998, while chi2/dof of MB is clearly worse.
+  es::Rng rng(32);
+  const auto e = es::sampleBoseEinstein(es::BoseEinsteinEnergy::fromFugacityLog(1.0, 2.0), 400000, rng);
+  const auto h = es::Histogram::fromData(e);
+  const auto be = es::fitHistogram(h, es::ModelKind::BoseEinstein);
+  const auto mb = es::fitHistogram(h, es::ModelKind::MaxwellBoltzmann);
+  ASSERT_TRUE(be.ok && mb.ok);
+  EXPECT_GT(be.rSquared, 0.998);
+  EXPECT_GT(mb.rSquared, 0.998);
+  EXPECT_GT(mb.chi2 - be.chi2, 25.0);  // > 5 sigma for one extra parameter
+}
+
+TEST(HistogramFit, ObservedWeightsReproduceTheNeymanBias) {
+  // With the letter's observed-count weights beta comes out high (bins that fluctuate down weigh more);
+  // model weights remove it. Averaged over 20 samples to make the ~1 sigma effect visible.
+  es::Rng rng(33);
+  const es::BoseEinsteinEnergy truth(5.13, -0.0287 / 5.13);
+  double biasObserved = 0.0, biasModel = 0.0, sigma = 0.0;
+  es::HistogramFitOptions obs;
+  obs.weights = es::HistogramWeights::Observed;
+  for (int r = 0; r < 20; ++r) {
+    const auto h = es::Histogram::fromData(es::sampleBoseEinstein(truth, 100000, rng));
+    const auto a = es::fitHistogram(h, es::ModelKind::BoseEinstein, obs);
+    const auto b = es::fitHistogram(h, es::ModelKind::BoseEinstein);
+    ASSERT_TRUE(a.ok && b.ok);
+    biasObserved += (a.beta - 5.13) / 20.0;
+    biasModel += (b.beta - 5.13) / 20.0;
+    sigma += b.betaError / 20.0;
+  }
+  EXPECT_GT(biasObserved / sigma, 0.7);
+  EXPECT_LT(std::fabs(biasModel / sigma), 0.7);  // 3 standard errors of a 20-sample mean
+}
+
+TEST(HistogramFit, BoundariesAreFlaggedNotFailed) {
+  // mu = 0 data: the fit runs to mu -> 0- and says so.
+  const auto e0 = quantileSample(es::BoseEinsteinEnergy(5.13, 0.0), 100000);
+  const auto f0 = es::fitHistogram(es::Histogram::fromData(e0), es::ModelKind::BoseEinstein);
+  EXPECT_TRUE(f0.ok) << f0.message;
+  EXPECT_TRUE(f0.muAtBound) << f0.message << " mu = " << f0.mu;
+  EXPECT_TRUE(std::isnan(f0.muError));
+  EXPECT_NEAR(f0.beta, 5.13, 0.01 * 5.13);
+  // MB data: BE runs to mu -> -inf and says so.
+  const auto emb = quantileSample(es::MaxwellBoltzmannEnergy(2.0), 100000);
+  const auto fmb = es::fitHistogram(es::Histogram::fromData(emb), es::ModelKind::BoseEinstein);
+  EXPECT_TRUE(fmb.ok) << fmb.message;
+  EXPECT_TRUE(fmb.degenerateToMB) << fmb.message << " mu = " << fmb.mu;
+  EXPECT_NEAR(fmb.beta, 2.0, 0.01 * 2.0);
+}
+
+TEST(HistogramFit, BadInput) {
+  es::Rng rng(34);
+  const auto e = es::sampleBoseEinstein(es::BoseEinsteinEnergy(5.13, -0.0056), 1000, rng);
+  const auto h = es::Histogram::fromData(e);
+  es::HistogramFitOptions force;
+  force.variable = es::FitVariable::Force;  // kn missing
+  EXPECT_THROW(es::fitHistogram(h, es::ModelKind::BoseEinstein, force), es::InvalidInput);
+  EXPECT_THROW(es::fitHistogram(h, es::ModelKind::Gamma), es::InvalidInput);
+  es::HistogramOptions three;
+  three.bins = 3;
+  EXPECT_THROW(es::fitHistogram(es::Histogram::fromData(e, three), es::ModelKind::BoseEinstein),
+               es::InvalidInput);
+  EXPECT_THROW(es::fitHistogramAmplitude(h, es::ModelKind::BoseEinstein, 5.0, 0.3),
+               es::InvalidInput);  // mu > 0
+  EXPECT_THROW(es::fitHistogramAmplitude(h, es::ModelKind::BoseEinstein, -5.0, -0.3), es::InvalidInput);
+  es::HistogramOptions neg;
+  neg.lo = -1.0;
+  EXPECT_THROW(es::fitHistogram(es::Histogram::fromData(e, neg), es::ModelKind::BoseEinstein),
+               es::InvalidInput);
+  // A fit that cannot converge in the allowed iterations is flagged, not thrown.
+  es::HistogramFitOptions one;
+  one.maxIterations = 1;
+  const auto f = es::fitHistogram(h, es::ModelKind::BoseEinstein, one);
+  EXPECT_FALSE(f.ok);
+  EXPECT_FALSE(f.message.empty());
+}
+
+}  // namespace
