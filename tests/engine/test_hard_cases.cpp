@@ -1,0 +1,204 @@
+// Hard cases: stiff contacts, extreme pressures, very loose samples, one and two spheres, live changes
+// of Kn and pressure, a sample that starts overlapped. Each must end stable or with a clean status.
+#include <gtest/gtest.h>
+
+#include "elaston/simulation.h"
+#include "engine_test_support.h"
+
+namespace elaston {
+namespace {
+
+using test::observablesSane;
+using test::report;
+
+bool cleanStatus(const RunResult& r) {
+  if (r.status == RunStatus::Converged) return true;
+  return (r.status == RunStatus::StepLimit || r.status == RunStatus::BlewUp) && !r.message.empty();
+}
+
+// Proves: Kn = 1e8 (10^4 times the letter's) with the automatic time step relaxes without blow-up at
+// the same p R / Kn = 1e-4: dt follows sqrt(m / Kn), so the run takes as many steps as at Kn = 1e4; the
+// wall stresses meet the tolerance and the Love-Weber stress equals the pressure within 1%.
+TEST(HardCases, VeryStiffContactsWithAutomaticTimeStep) {
+  SimulationConfig cfg;
+  cfg.material.kn = 1e8;
+  const double p = 1e-4 * cfg.material.kn / 0.5;
+  cfg.walls.setHydrostatic(p);
+  Simulation sim(test::hcpCube(6, 0.8, 2), cfg);
+  EXPECT_NEAR(sim.state().dt0, 0.15 * std::sqrt(test::sphereMass(0.5) / 1e8), 1e-18);
+  const RunResult r = sim.relax();
+  report("kn1e8.steps", static_cast<double>(r.steps));
+  report("kn1e8.seconds", r.wallSeconds);
+  report("kn1e8.wallStressError", r.final.wallStressError);
+  ASSERT_TRUE(observablesSane(r.final));
+  ASSERT_EQ(r.status, RunStatus::Converged) << r.message;
+  EXPECT_LT(r.final.wallStressError, cfg.tolerances.wallStress);
+  EXPECT_NEAR(r.final.meanStress, p, 0.01 * p);
+  EXPECT_TRUE(test::stateFinite(sim.state()));
+}
+
+// Proves: from p R / Kn = 5e-7 to 5e-2 (p = 1e-2 ... 1e3 at Kn = 1e4, L = 5) a relaxation ends cleanly:
+// converged, or a step-limit / blow-up status with a message; never a NaN in the observables or the
+// state. The moderate pressures 1e-1 .. 1e2 (p R / Kn 5e-6 .. 5e-3) must converge, with the Love-Weber
+// stress at the pressure within 1%. A "converged" packing must be a stable equilibrium: 20000 more
+// steps (~20 time units; a collapse of an unstable packing shows within a few thousand) must leave the
+// packing fraction within 1e-3.
+TEST(HardCases, PressuresOverFiveDecades) {
+  for (double p : {1e-2, 1e-1, 1.0, 10.0, 100.0, 1e3}) {
+    SimulationConfig cfg;
+    cfg.walls.setHydrostatic(p);
+    cfg.tolerances.maxSteps = 400000;
+    Simulation sim(test::hcpCube(5, 0.8, 3), cfg);
+    const RunResult r = sim.relax();
+    const std::string tag = "p=" + std::to_string(p);
+    report(tag + ".status", static_cast<double>(r.status));
+    report(tag + ".steps", static_cast<double>(r.steps));
+    report(tag + ".seconds", r.wallSeconds);
+    report(tag + ".meanStressOverP", r.final.meanStress / p);
+    report(tag + ".packingFraction", r.final.packingFraction);
+    report(tag + ".maxOverlap", [&] {
+      double m = 0;
+      for (const auto& e : sim.elastons()) m = std::max(m, e.overlap);
+      return m;
+    }());
+    std::printf("p = %g: %s after %lld steps%s%s\n", p, runStatusName(r.status),
+                static_cast<long long>(r.steps), r.message.empty() ? "" : ": ", r.message.c_str());
+    EXPECT_TRUE(observablesSane(r.final)) << tag;
+    EXPECT_TRUE(test::stateFinite(sim.state())) << tag;
+    EXPECT_TRUE(cleanStatus(r)) << tag << ": " << runStatusName(r.status) << " " << r.message;
+    if (p >= 0.1 && p <= 100) {
+      EXPECT_EQ(r.status, RunStatus::Converged) << tag << ": " << r.message;
+      EXPECT_NEAR(r.final.meanStress, p, 0.01 * p) << tag;
+    }
+    if (r.status == RunStatus::Converged) {
+      const RunResult more = sim.advance(20000);
+      const double dphi = more.final.packingFraction - r.final.packingFraction;
+      report(tag + ".phiChangeAfterConvergence", dphi);
+      EXPECT_LT(std::abs(dphi), 1e-3)
+          << tag << ": converged after " << r.steps << " steps to an unstable packing (phi "
+          << r.final.packingFraction << " -> " << more.final.packingFraction << " in 20000 more steps)";
+      EXPECT_TRUE(observablesSane(more.final)) << tag;
+    }
+  }
+}
+
+// Proves: a very loose sample (keep = 0.3: a third of the sites) collapses under its walls and ends
+// cleanly (it must converge: nothing about it is extreme once it has collapsed), denser than it began.
+TEST(HardCases, VeryLooseSample) {
+  SimulationConfig cfg;
+  cfg.walls.setHydrostatic(2.0);
+  const Sample s = test::hcpCube(6, 0.3, 6);
+  Simulation sim(s, cfg);
+  const double phi0 = sim.observables().packingFraction;
+  const RunResult r = sim.relax();
+  report("keep0.3.steps", static_cast<double>(r.steps));
+  report("keep0.3.phi0", phi0);
+  report("keep0.3.phi", r.final.packingFraction);
+  report("keep0.3.rattlers", static_cast<double>(r.final.rattlers));
+  ASSERT_TRUE(observablesSane(r.final));
+  ASSERT_EQ(r.status, RunStatus::Converged) << r.message;
+  EXPECT_GT(r.final.packingFraction, phi0 + 0.1);
+  EXPECT_NEAR(r.final.meanStress, 2.0, 0.02);
+}
+
+// Proves: one sphere, and two spheres, between six stress-controlled walls do not crash; they reach
+// equilibrium or end with a clean status, never NaN. A lone sphere squeezed by six walls has the closed
+// form kn delta = p (d - 2 delta)^2 on each face.
+TEST(HardCases, OneAndTwoSpheresInTheBox) {
+  const double p = 2.0;
+  // One sphere touching all six walls of a unit box.
+  {
+    Sample s;
+    s.positions = {{0.5, 0.5, 0.5}};
+    s.radii = {0.5};
+    s.box = {{0, 0, 0}, {1, 1, 1}};
+    SimulationConfig cfg;
+    cfg.walls.setHydrostatic(p);
+    Simulation sim(s, cfg);
+    const RunResult r = sim.relax();
+    report("oneSphere.steps", static_cast<double>(r.steps));
+    ASSERT_TRUE(observablesSane(r.final));
+    ASSERT_EQ(r.status, RunStatus::Converged) << r.message;
+    // kn delta = p (1 - 2 delta)^2: solve by fixed point.
+    double d = 0;
+    for (int k = 0; k < 100; ++k) d = p * (1 - 2 * d) * (1 - 2 * d) / cfg.material.kn;
+    EXPECT_EQ(r.final.wallContacts, 6);
+    for (const auto& e : sim.elastons()) EXPECT_NEAR(e.overlap, d, 0.02 * d);
+    EXPECT_NEAR(r.final.meanStress, p, 0.01 * p);
+  }
+  // One and two spheres left in the box of a 5 x 5 x 5 lattice: the walls travel far to find them.
+  for (std::int64_t n : {1, 2}) {
+    SampleSpec spec;
+    spec.lx = spec.ly = spec.lz = 5;
+    spec.targetCount = n;
+    spec.seed = 10;
+    SimulationConfig cfg;
+    cfg.walls.setHydrostatic(p);
+    cfg.tolerances.maxSteps = 400000;
+    Simulation sim(buildHcpSample(spec), cfg);
+    const RunResult r = sim.relax();
+    report("targetCount" + std::to_string(n) + ".status", static_cast<double>(r.status));
+    report("targetCount" + std::to_string(n) + ".steps", static_cast<double>(r.steps));
+    std::printf("%lld sphere(s) in the L = 5 box: %s after %lld steps%s%s\n", static_cast<long long>(n),
+                runStatusName(r.status), static_cast<long long>(r.steps), r.message.empty() ? "" : ": ",
+                r.message.c_str());
+    EXPECT_TRUE(observablesSane(r.final));
+    EXPECT_TRUE(test::stateFinite(sim.state()));
+    EXPECT_TRUE(cleanStatus(r)) << runStatusName(r.status);
+  }
+}
+
+// Proves: raising Kn 100x and dropping the pressure 10x in the middle of a run (setKn, setTargetStress)
+// is taken cleanly: the automatic dt follows Kn at once, the energy of the existing overlaps changed by
+// the jump is booked as injected, and the run relaxes again to the new target with the Love-Weber
+// stress at the new pressure (1%) and the books closed within a few % (relativeImbalance < 3%).
+TEST(HardCases, KnUpHundredfoldAndPressureDownTenfoldMidRun) {
+  SimulationConfig cfg;
+  cfg.walls.setHydrostatic(2.0);
+  Simulation sim(test::hcpCube(6, 0.8, 8), cfg);
+  const RunResult r1 = sim.relax();
+  ASSERT_EQ(r1.status, RunStatus::Converged) << r1.message;
+  const double dt0 = sim.state().dt0;
+  const Observables before = sim.observables();
+  sim.setKn(1e6);
+  sim.setTargetStress({0.2, 0.2, 0.2});
+  const Observables jumped = sim.observables();
+  EXPECT_NEAR(sim.state().dt0, dt0 / 10, 1e-12 * dt0);
+  // The stored energy scales with Kn at fixed overlaps, and the jump is booked.
+  EXPECT_NEAR(jumped.energy.elasticNormal, 100 * before.energy.elasticNormal,
+              1e-9 * jumped.energy.elasticNormal);
+  EXPECT_NEAR(jumped.energy.injected - before.energy.injected,
+              jumped.energy.elasticNormal - before.energy.elasticNormal, 1e-9 * jumped.energy.elasticNormal);
+  EXPECT_LT(std::abs(jumped.energy.relativeImbalance()), 0.03);
+  const RunResult r2 = sim.relax();
+  report("knJump.steps", static_cast<double>(r2.steps));
+  report("knJump.relativeImbalance", r2.final.energy.relativeImbalance());
+  ASSERT_TRUE(observablesSane(r2.final));
+  ASSERT_EQ(r2.status, RunStatus::Converged) << r2.message;
+  EXPECT_NEAR(r2.final.meanStress, 0.2, 0.01 * 0.2);
+  for (int w = 0; w < 6; ++w) EXPECT_NEAR(r2.final.wallStress[w], 0.2, 0.01 * 0.2);
+  EXPECT_LT(std::abs(r2.final.energy.relativeImbalance()), 0.03);
+}
+
+// Proves: a hand-built sample whose spheres overlap at the start (here every lattice neighbour by
+// 0.5% of a diameter, in open space, no velocities) is not a blow-up: the energy stored in the initial
+// overlaps is energy the user put in, so the books must start closed (relativeImbalance 0) and the
+// expanding cluster must run without a false "energy rose" alarm.
+TEST(HardCases, InitiallyOverlappedSampleStartsWithClosedBooks) {
+  Sample s = test::hcpCube(5, 0.8, 3);
+  for (auto& x : s.positions) x *= 0.995;
+  SimulationConfig cfg;
+  cfg.walls.mode = WallMode::None;
+  Simulation sim(s, cfg);
+  const Observables o0 = sim.observables();
+  report("overlapped.initialElastic", o0.energy.elastic());
+  report("overlapped.initialImbalance", o0.energy.relativeImbalance());
+  EXPECT_GT(o0.energy.elastic(), 0);
+  EXPECT_LT(std::abs(o0.energy.relativeImbalance()), 1e-12);
+  const RunResult r = sim.advance(2000);
+  EXPECT_EQ(r.status, RunStatus::Running) << r.message;
+  EXPECT_LT(std::abs(r.final.energy.relativeImbalance()), 1e-2);
+}
+
+}  // namespace
+}  // namespace elaston

@@ -1,0 +1,187 @@
+// Bad input is rejected with a message a user can act on; a numerical blow-up ends cleanly and leaves
+// the last good state behind.
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "elaston/simulation.h"
+#include "engine_test_support.h"
+
+namespace elaston {
+namespace {
+
+using test::report;
+
+// Runs f, which must throw InvalidParameter whose message names `name` and says what is "accepted".
+::testing::AssertionResult throwsNaming(const std::function<void()>& f, const std::string& name) {
+  try {
+    f();
+  } catch (const InvalidParameter& e) {
+    const std::string msg = e.what();
+    if (msg.find(name) == std::string::npos)
+      return ::testing::AssertionFailure() << "message \"" << msg << "\" does not name " << name;
+    if (msg.find("accepted") == std::string::npos)
+      return ::testing::AssertionFailure() << "message \"" << msg << "\" does not give the accepted range";
+    return ::testing::AssertionSuccess() << msg;
+  } catch (const std::exception& e) {
+    return ::testing::AssertionFailure() << "wrong exception type: " << e.what();
+  }
+  return ::testing::AssertionFailure() << "no exception for " << name;
+}
+
+Sample smallSample() {
+  return test::hcpCube(4, 1.0, 1);
+}
+
+void construct(const SimulationConfig& cfg, const Sample& s = smallSample()) {
+  Simulation sim(s, cfg);
+}
+
+// Proves: every bad parameter of the issue (and a few more) throws InvalidParameter at construction,
+// and the message contains the parameter's name and the word "accepted" with the range.
+TEST(Validation, BadParametersThrowNamingTheParameter) {
+  struct Case {
+    std::string name;
+    std::function<void(SimulationConfig&)> mutate;
+  };
+  const std::vector<Case> cases = {
+      {"material.kn", [](SimulationConfig& c) { c.material.kn = 0; }},
+      {"material.kn", [](SimulationConfig& c) { c.material.kn = -1e4; }},
+      {"material.kn", [](SimulationConfig& c) { c.material.kn = NAN; }},
+      {"material.kn", [](SimulationConfig& c) { c.material.kn = INFINITY; }},
+      {"material.density", [](SimulationConfig& c) { c.material.density = 0; }},
+      {"material.density", [](SimulationConfig& c) { c.material.density = -1; }},
+      {"material.gn", [](SimulationConfig& c) { c.material.gn = -1; }},
+      {"material.restitution", [](SimulationConfig& c) { c.material.restitution = 1.5; }},
+      {"material.mu", [](SimulationConfig& c) { c.material.mu = -0.1; }},
+      {"walls.stress[x]",
+       [](SimulationConfig& c) {
+         c.walls.stress = {-1, 1, 1};
+       }},
+      {"walls.stress[z]",
+       [](SimulationConfig& c) {
+         c.walls.stress = {1, 1, -2};
+       }},
+      {"walls.rampTime", [](SimulationConfig& c) { c.walls.rampTime = -1; }},
+      {"walls.massFactor", [](SimulationConfig& c) { c.walls.massFactor = 0; }},
+      {"integration.dt", [](SimulationConfig& c) { c.integration.dt = -1e-3; }},
+      {"integration.dtFactor", [](SimulationConfig& c) { c.integration.dtFactor = 0.8; }},
+      {"integration.dtFactor", [](SimulationConfig& c) { c.integration.dtFactor = 0; }},
+      {"integration.lanes", [](SimulationConfig& c) { c.integration.lanes = 0; }},
+      {"integration.lanes", [](SimulationConfig& c) { c.integration.lanes = 65; }},
+      {"integration.skin", [](SimulationConfig& c) { c.integration.skin = 0; }},
+      {"relaxation.localLambda", [](SimulationConfig& c) { c.relaxation.localLambda = 1.0; }},
+      {"relaxation.fireDtMaxFactor", [](SimulationConfig& c) { c.relaxation.fireDtMaxFactor = 20; }},
+      {"tolerances.checkInterval", [](SimulationConfig& c) { c.tolerances.checkInterval = 0; }},
+      {"tolerances.maxSteps", [](SimulationConfig& c) { c.tolerances.maxSteps = 0; }},
+  };
+  for (const auto& c : cases) {
+    SimulationConfig cfg;
+    c.mutate(cfg);
+    EXPECT_TRUE(throwsNaming([&] { construct(cfg); }, c.name)) << c.name;
+    EXPECT_TRUE(throwsNaming([&] { cfg.validate(); }, c.name)) << c.name;
+  }
+  // The exact wording for one of them: name, value and range.
+  SimulationConfig cfg;
+  cfg.material.kn = -1;
+  try {
+    construct(cfg);
+  } catch (const InvalidParameter& e) {
+    EXPECT_STREQ(e.what(), "material.kn = -1 is out of range: accepted (0, inf)");
+  }
+  // dtFactor: the accepted range is (0, 0.7].
+  cfg = SimulationConfig{};
+  cfg.integration.dtFactor = 0.71;
+  EXPECT_TRUE(throwsNaming([&] { construct(cfg); }, "(0, 0.7]"));
+}
+
+// Proves: bad samples and bad live changes are rejected the same way: no sphere, radii that do not
+// match the positions, a non-positive radius, a non-finite position; setKn <= 0, a negative
+// setTargetStress, a velocity array of the wrong size.
+TEST(Validation, BadSamplesAndLiveChangesThrow) {
+  const SimulationConfig cfg;
+  Sample empty;
+  empty.box = {{0, 0, 0}, {1, 1, 1}};
+  EXPECT_TRUE(throwsNaming([&] { construct(cfg, empty); }, "sample"));
+  Sample s = smallSample();
+  s.radii.pop_back();
+  EXPECT_TRUE(throwsNaming([&] { construct(cfg, s); }, "radii"));
+  s = smallSample();
+  s.radii[3] = 0;
+  EXPECT_TRUE(throwsNaming([&] { construct(cfg, s); }, "sample.radius"));
+  s = smallSample();
+  s.positions[2].y = NAN;
+  EXPECT_THROW(construct(cfg, s), InvalidParameter);
+
+  Simulation sim(smallSample(), cfg);
+  const auto h = sim.stateHash();
+  EXPECT_TRUE(throwsNaming([&] { sim.setKn(0); }, "material.kn"));
+  EXPECT_TRUE(throwsNaming([&] { sim.setKn(-5); }, "material.kn"));
+  EXPECT_TRUE(throwsNaming([&] { sim.setTargetStress({1, -1, 1}); }, "walls.stress[y]"));
+  EXPECT_TRUE(throwsNaming([&] { sim.setVelocities(std::vector<Vec3>(3)); }, "setVelocities"));
+  // A rejected change leaves the simulation as it was.
+  EXPECT_EQ(sim.stateHash(), h);
+  EXPECT_EQ(sim.config().material.kn, 1e4);
+  EXPECT_EQ(sim.config().walls.stress[1], 1.0);
+}
+
+// Proves: a fixed dt far beyond the stability limit (5 sqrt(m / kn), omega dt ~ 7 > 2) ends with
+// RunStatus::BlewUp, a message naming the cause (unstable integration / energy rise) and a fix (a
+// smaller dt), and the simulation rolled back to its last good state: finite, and identical to a state
+// the run really passed through (here the initial one, the only checkpoint before the blow-up).
+TEST(Validation, TooLargeTimeStepBlowsUpCleanly) {
+  SimulationConfig cfg;
+  cfg.walls.setHydrostatic(2.0);
+  cfg.integration.dt = 5 * std::sqrt(test::sphereMass(0.5) / cfg.material.kn);
+  const Sample s = test::hcpCube(5, 0.8, 1);
+  Simulation sim(s, cfg);
+  const std::uint64_t h0 = sim.stateHash();
+  const RunResult r = sim.relax();
+  std::printf("status %s after %lld steps: %s\n", runStatusName(r.status), static_cast<long long>(r.steps),
+              r.message.c_str());
+  ASSERT_EQ(r.status, RunStatus::BlewUp);
+  EXPECT_TRUE(r.message.find("integration.dt") != std::string::npos ||
+              r.message.find("integration.dtFactor") != std::string::npos)
+      << "the message names no fix: " << r.message;
+  EXPECT_TRUE(
+      r.message.find("unstable") != std::string::npos || r.message.find("energy rose") != std::string::npos ||
+      r.message.find("left the box") != std::string::npos || r.message.find("collapsed") != std::string::npos)
+      << "the message names no cause: " << r.message;
+  EXPECT_TRUE(test::stateFinite(sim.state()));
+  EXPECT_TRUE(test::observablesSane(r.final));
+  EXPECT_TRUE(test::observablesSane(sim.observables()));
+  EXPECT_EQ(r.final.step, sim.state().step);
+  EXPECT_EQ(sim.state().step, 0);
+  EXPECT_EQ(sim.stateHash(), h0);
+}
+
+// Proves: a blow-up in the middle of a run (a fixed dt made unstable by raising Kn 1000x) rolls back to
+// the last checkpoint (checkpointInterval = 500: the state at step 1000, before the change), which is
+// bit-identical to the state the run had then; the simulation stays usable (finite observables).
+TEST(Validation, MidRunBlowUpRollsBackToTheLastCheckpoint) {
+  SimulationConfig cfg;
+  cfg.walls.setHydrostatic(2.0);
+  cfg.integration.dt = 1e-3;
+  cfg.integration.checkpointInterval = 500;
+  Simulation sim(test::hcpCube(5, 0.8, 1), cfg);
+  ASSERT_EQ(sim.advance(1000).status, RunStatus::Running);
+  const std::uint64_t h1000 = sim.stateHash();
+  sim.setKn(1e7);  // omega dt = sqrt(2e7 / m) * 1e-3 ~ 6
+  const RunResult r = sim.advance(2000);
+  std::printf("status %s: %s\n", runStatusName(r.status), r.message.c_str());
+  report("midRunBlowUp.rolledBackTo", static_cast<double>(sim.state().step));
+  ASSERT_EQ(r.status, RunStatus::BlewUp);
+  EXPECT_FALSE(r.message.empty());
+  EXPECT_TRUE(test::stateFinite(sim.state()));
+  EXPECT_TRUE(test::observablesSane(sim.observables()));
+  EXPECT_EQ(sim.state().step, 1000);
+  EXPECT_EQ(sim.stateHash(), h1000);
+  // The checkpoint predates setKn, so the rollback also restores the configuration of that state:
+  // the books and the derived time step stay consistent with it.
+  EXPECT_EQ(sim.config().material.kn, 1e4);
+  EXPECT_EQ(sim.state().dt0, 1e-3);
+  EXPECT_EQ(sim.advance(100).status, RunStatus::Running);
+}
+
+}  // namespace
+}  // namespace elaston
