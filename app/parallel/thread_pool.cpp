@@ -10,8 +10,17 @@
 namespace elaston {
 
 namespace {
-constexpr int kSpins = 1 << 15;
+// Spin with pause for a few microseconds, then yield (so an oversubscribed machine, e.g. ctest -j2 with
+// two-thread tests, still makes progress), then sleep on the condition variable.
+constexpr int kPauseSpins = 1 << 11;
+constexpr int kYieldSpins = 1 << 9;
+inline void backoff(int spins) {
+  if (spins < kPauseSpins)
+    ELASTON_PAUSE();
+  else
+    std::this_thread::yield();
 }
+}  // namespace
 
 ThreadPool::ThreadPool(int threads) {
   const int extra = threads > 1 ? threads - 1 : 0;
@@ -56,7 +65,7 @@ void ThreadPool::run(int n, const std::function<void(int)>& task) {
   drain();
   // Every worker acknowledges every generation, so none can still be reading task_ after return.
   const int want = static_cast<int>(workers_.size());
-  while (acked_.load(std::memory_order_acquire) < want) ELASTON_PAUSE();
+  for (int spins = 0; acked_.load(std::memory_order_acquire) < want; ++spins) backoff(spins);
 }
 
 void ThreadPool::workerLoop() {
@@ -64,8 +73,8 @@ void ThreadPool::workerLoop() {
   for (;;) {
     int spins = 0;
     std::uint64_t g;
-    while ((g = generation_.load(std::memory_order_acquire)) == seen && spins < kSpins) {
-      ELASTON_PAUSE();
+    while ((g = generation_.load(std::memory_order_acquire)) == seen && spins < kPauseSpins + kYieldSpins) {
+      backoff(spins);
       ++spins;
     }
     if (g == seen) {

@@ -3,7 +3,8 @@
 //
 // The engine calls run() three or four times per time step, a few microseconds apart, so a wake-up
 // through a condition variable (5-50 us) would cost more than the work at 1e3 spheres. Workers
-// therefore spin on an atomic generation counter for a while (about 100 us) before they sleep.
+// therefore spin on an atomic generation counter for a few microseconds, then yield for a while, and
+// only then sleep.
 // Do not share one pool between several simulations stepping at the same time.
 #pragma once
 

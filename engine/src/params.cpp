@@ -53,6 +53,9 @@ void RelaxationParams::validate() const {
   requireRange("relaxation.fireAlpha0", fireAlpha0, 0, Bound::Open, 1, Bound::Open);
   requireRange("relaxation.fireFAlpha", fireFAlpha, 0, Bound::Open, 1, Bound::Closed);
   requireRange("relaxation.fireDtMaxFactor", fireDtMaxFactor, 1, Bound::Closed, 10, Bound::Closed);
+  requireRange("relaxation.preloadLevel", preloadLevel, 0, Bound::Closed, 0.1, Bound::Closed);
+  requireRange("relaxation.preloadStages", preloadStages, 1, Bound::Closed, 20, Bound::Closed);
+  requireRange("relaxation.preloadTolerance", preloadTolerance, 0, Bound::Open, 1, Bound::Closed);
 }
 
 void Tolerances::validate() const {

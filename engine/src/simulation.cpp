@@ -8,10 +8,13 @@
 
 #include "forces.h"
 #include "neighbors.h"
+#include "sim_impl.h"
 #include "validate.h"
 
 namespace elaston {
 
+using detail::ChunkSums;
+using detail::KickBooks;
 using Clock = std::chrono::steady_clock;
 static double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -35,43 +38,6 @@ double EnergyLedger::relativeImbalance() const {
 }
 
 // Scratch that is not part of the state: per-lane force buffers and partitions.
-namespace detail {
-// Energy taken during a half kick by each mechanism: for a kick v' = v + h G / m the kinetic energy
-// changes by exactly h G . (v + v') / 2, so each share of G is booked with that same average velocity.
-struct KickBooks {
-  double dashpot = 0, friction = 0, viscous = 0, local = 0, gravity = 0;
-  void add(const KickBooks& o) {
-    dashpot += o.dashpot, friction += o.friction, viscous += o.viscous, local += o.local, gravity += o.gravity;
-  }
-};
-
-struct ChunkSums {
-  double maxDisp2 = 0;
-  KickBooks books;
-  double power = 0, f2 = 0, v2 = 0, t2 = 0, w2 = 0;  // FIRE: F.v, |F|^2, |v|^2, |T|^2, |omega|^2
-  double kinetic = 0;
-  detail::WallAccum wall;
-};
-
-}  // namespace detail
-using detail::ChunkSums;
-using detail::KickBooks;
-
-struct Simulation::Impl {
-  int lanes = 1;
-  // Force buffers of lanes 1..L-1 (lane 0 writes the state's arrays). All zero between steps.
-  struct LaneBuffers {
-    std::vector<Vec3> f, t, fd, ft;
-  };
-  std::vector<LaneBuffers> lane;
-  std::vector<std::int32_t> pairBegin;           // size lanes + 1
-  std::vector<std::int32_t> laneMin;             // smallest sphere index a lane writes
-  std::vector<std::int32_t> chunkBegin;          // sphere chunks for the per-sphere passes
-  // Derived contact parameters (functions of the configuration and the radii).
-  detail::ContactParams cp;
-  double meanMass = 0, minMass = 0, viscousC = 0, skinAbs = 0;
-};
-
 namespace {
 
 // Damping of one degree of freedom (force f, velocity v, mass m) by the relaxation method.
@@ -185,6 +151,8 @@ Simulation::Simulation(const Sample& sample, const SimulationConfig& config, std
   partition_();
   computeForces_(false);
   for (int w = 0; w < 6; ++w) s_.wallLoadPrev[w] = wallLoad_(w, s_.time);
+  // A sample that starts with overlaps (e.g. a relaxed packing loaded again) brings stored energy.
+  s_.ledger.injected = elasticEnergy_();
   checkpoint_ = s_;
   haveCheckpoint_ = true;
 }
@@ -649,13 +617,20 @@ std::optional<std::string> Simulation::checkHealth(const Observables& o) const {
   return std::nullopt;
 }
 
-bool Simulation::atEquilibrium(const Observables& o) const {
-  const Tolerances& t = s_.config.tolerances;
+bool Simulation::atEquilibrium(const Observables& o) const { return atEquilibrium(o, s_.config.tolerances); }
+
+bool Simulation::atEquilibrium(const Observables& o, const Tolerances& t) const {
   if (!o.rampDone) return false;
   if (o.unbalancedForce > t.unbalancedForce) return false;
   if (o.kineticRatio > t.kineticRatio) return false;
   if (s_.config.walls.mode == WallMode::StressControlled && o.wallStressError > t.wallStress) return false;
   return true;
+}
+
+double Simulation::meanRadius_() const {
+  double r = 0;
+  for (double x : s_.radius) r += x;
+  return r / static_cast<double>(s_.radius.size());
 }
 
 RunResult Simulation::advance(std::int64_t n) {
@@ -689,7 +664,7 @@ RunResult Simulation::advance(std::int64_t n) {
   return r;
 }
 
-RunResult Simulation::relax(const std::function<bool(const Observables&)>& progress) {
+RunResult Simulation::relaxTo_(const Tolerances& tol, const std::function<bool(const Observables&)>& progress) {
   RunResult r;
   const auto start = Clock::now();
   const int every = s_.config.tolerances.checkInterval;
@@ -711,7 +686,7 @@ RunResult Simulation::relax(const std::function<bool(const Observables&)>& progr
       r.final = a.final;
       break;
     }
-    if (atEquilibrium(a.final)) {
+    if (atEquilibrium(a.final, tol)) {
       r.status = RunStatus::Converged;
       r.final = a.final;
       break;
@@ -724,6 +699,40 @@ RunResult Simulation::relax(const std::function<bool(const Observables&)>& progr
   }
   r.wallSeconds = seconds(start, Clock::now());
   return r;
+}
+
+RunResult Simulation::relax(const std::function<bool(const Observables&)>& progress) {
+  const RelaxationParams& rp = s_.config.relaxation;
+  const auto target = s_.config.walls.stress;
+  const double level = std::max({target[0], target[1], target[2]}) * meanRadius_() / impl_->cp.kn;
+  if (rp.preloadLevel <= 0 || s_.preloadDone || s_.config.walls.mode != WallMode::StressControlled ||
+      level <= 0 || level >= rp.preloadLevel)
+    return relaxTo_(s_.config.tolerances, progress);
+
+  // Preloading: assemble at preloadLevel, then unload geometrically to the target.
+  RunResult total;
+  const int S = rp.preloadStages;
+  const double ratio = rp.preloadLevel / level;
+  Tolerances loose = s_.config.tolerances;
+  loose.unbalancedForce = std::max(loose.unbalancedForce, rp.preloadTolerance);
+  loose.kineticRatio = std::max(loose.kineticRatio, rp.preloadTolerance);
+  loose.wallStress = std::max(loose.wallStress, rp.preloadTolerance);
+  for (int k = 0; k <= S; ++k) {
+    const double f = std::pow(ratio, static_cast<double>(S - k) / S);
+    setTargetStress(k == S ? target : std::array<double, 3>{target[0] * f, target[1] * f, target[2] * f});
+    if (k == S) s_.preloadDone = true;
+    RunResult r = relaxTo_(k == S ? s_.config.tolerances : loose, progress);
+    total.steps += r.steps;
+    total.wallSeconds += r.wallSeconds;
+    total.status = r.status;
+    total.message = r.message;
+    total.final = r.final;
+    if (r.status != RunStatus::Converged) {
+      if (k < S && r.status == RunStatus::StepLimit) continue;  // hand over anyway; the final stage decides
+      break;
+    }
+  }
+  return total;
 }
 
 void Simulation::setTargetStress(const std::array<double, 3>& sigma) {

@@ -63,6 +63,14 @@ struct RelaxationParams {
   int fireNMin = 5;
   double fireFInc = 1.1, fireFDec = 0.5, fireAlpha0 = 0.1, fireFAlpha = 0.99;
   double fireDtMaxFactor = 3.0;  ///< dt_max = factor * dt0, [1, 10]
+  /// Preloading (off when 0): if the target's p R / kn is below preloadLevel, relax() first assembles
+  /// the packing at p R / kn = preloadLevel, then unloads in preloadStages geometric steps to the target,
+  /// the intermediate stages relaxed to preloadTolerance only. A different protocol from the letter's
+  /// (straight to the target): it is several times faster at low pressure, and its effect on the
+  /// statistics is measured by the speed-against-error study, not assumed away. [0, 0.1]
+  double preloadLevel = 0.0;
+  int preloadStages = 3;          ///< [1, 20]
+  double preloadTolerance = 1e-2; ///< (0, 1]
   void validate() const;
 };
 

@@ -74,6 +74,7 @@ class Simulation {
 
   Observables observables() const;
   bool atEquilibrium(const Observables& o) const;
+  bool atEquilibrium(const Observables& o, const Tolerances& t) const;
   std::vector<Elaston> elastons() const;
   std::shared_ptr<const Snapshot> snapshot() const;
 
@@ -104,6 +105,8 @@ class Simulation {
   double wallLoad_(int w, double t) const;
   double faceArea_(int axis) const;
   double elasticEnergy_() const;
+  RunResult relaxTo_(const Tolerances& tol, const std::function<bool(const Observables&)>& progress);
+  double meanRadius_() const;
   template <class F>
   void lanes_(F&& task);
   void reduceChunk_(std::int32_t i0, std::int32_t i1, detail::ChunkSums& cs);

@@ -62,6 +62,7 @@ struct State {
   EnergyLedger ledger;  ///< running integrals (work and dissipation); kinetic/elastic filled on demand
   std::array<double, 6> wallLoadPrev{};  ///< applied load on each wall at the last step (trapezoid rule)
   std::uint64_t sampleSeed = 0;
+  bool preloadDone = false;  ///< the preloading protocol (if any) has handed over to the target
   Box initialBox;
 };
 

@@ -1,0 +1,220 @@
+// Engine benchmark: throughput (particle-steps per second) and time to static equilibrium.
+//
+//   bench_engine            full run: N = 1e3, 1e4, 1e5; all relaxation methods at three pressures
+//   bench_engine --smoke    tiny sizes, for CI (checks the benchmark runs; its numbers mean nothing)
+//   bench_engine --sizes 1000,10000 --methods fire,local --pressures 1e-4
+//
+// Throughput is measured on relaxed packings (the state a long run spends most steps in), frictionless
+// and frictional (mu = 0.5), with one lane on one thread and two lanes on two threads. The LAMMPS
+// figure quoted for comparison (gran/hooke, 1000-sphere thinned HCP box with walls, one thread, this
+// kind of machine) is 0.18 us per particle-step; bench/peers (issue 6) measures LAMMPS itself.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "elaston/simulation.h"
+#include "parallel/thread_pool.h"
+
+using namespace elaston;
+
+namespace {
+
+constexpr double kLammpsUsPerParticleStep = 0.18;
+
+struct Options {
+  std::vector<double> sizes{1e3, 1e4, 1e5};
+  std::vector<Relaxation> methods{Relaxation::Fire, Relaxation::Local, Relaxation::Viscous, Relaxation::Dashpot};
+  std::vector<double> pressures{1e-5, 1e-4, 1e-3};  // p R / Kn
+  int seeds = 3;
+  std::int64_t timedSteps = 2000;
+  bool smoke = false;
+};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
+  return out;
+}
+
+Relaxation parseMethod(const std::string& m) {
+  if (m == "fire") return Relaxation::Fire;
+  if (m == "local") return Relaxation::Local;
+  if (m == "viscous") return Relaxation::Viscous;
+  if (m == "dashpot") return Relaxation::Dashpot;
+  std::fprintf(stderr, "unknown method '%s' (accepted: fire, local, viscous, dashpot)\n", m.c_str());
+  std::exit(2);
+}
+
+// A cube edge (diameters) whose thinned HCP lattice (keep 0.8) holds about n spheres.
+double edgeFor(double n) { return std::round(std::cbrt(n / (0.8 * 1.32))); }
+
+Sample letterSample(double n, std::uint64_t seed) {
+  SampleSpec spec;
+  spec.lx = spec.ly = spec.lz = edgeFor(n);
+  spec.keep = 0.8;
+  spec.seed = seed;
+  return buildHcpSample(spec);
+}
+
+SimulationConfig letterConfig(double pRoverKn) {
+  SimulationConfig c;
+  c.walls.setHydrostatic(pRoverKn * c.material.kn / 0.5);
+  return c;
+}
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Times `steps` steps and returns nanoseconds per particle-step.
+double timeSteps(Simulation& sim, std::int64_t steps) {
+  const double t0 = now();
+  sim.advance(steps);
+  return (now() - t0) / static_cast<double>(steps) / static_cast<double>(sim.sphereCount()) * 1e9;
+}
+
+void throughput(const Options& opt) {
+  std::printf("\n== Throughput on relaxed packings (p R / Kn = 1e-4), ns per particle-step (lower is better)\n");
+  std::printf("%8s %-12s %9s %9s %9s %9s %8s %8s\n", "N", "contacts", "1 thread", "2 threads", "speedup",
+              "no books", "vsLAMMPS", "pairs/N");
+  ThreadPool pool(2);
+  for (double n : opt.sizes) {
+    for (int friction = 0; friction < 2; ++friction) {
+      Sample sample = letterSample(n, 1);
+      SimulationConfig c = letterConfig(1e-4);
+      c.tolerances.maxSteps = opt.smoke ? 2000 : 400000;
+      // Relax frictionless first; the frictional case starts from that packing with mu = 0.5.
+      Simulation relaxer(sample, c, 1);
+      relaxer.relax();
+      auto snap = relaxer.snapshot();
+      Sample relaxed = sample;
+      relaxed.positions = snap->positions;
+      relaxed.box = snap->observables.box;
+      if (friction) c.material.mu = 0.5;
+      double ns1, ns2, nsNoBooks;
+      double pairsPerSphere;
+      {
+        Simulation sim(relaxed, c, 1);
+        sim.advance(200);
+        ns1 = timeSteps(sim, opt.timedSteps);
+        pairsPerSphere = static_cast<double>(sim.state().list.pi.size()) / static_cast<double>(sim.sphereCount());
+      }
+      {
+        SimulationConfig c2 = c;
+        c2.integration.lanes = 2;
+        Simulation sim(relaxed, c2, 1);
+        sim.setExecutor(&pool);
+        sim.advance(200);
+        ns2 = timeSteps(sim, opt.timedSteps);
+      }
+      {
+        SimulationConfig c3 = c;
+        c3.integration.exactEnergyBooks = false;
+        Simulation sim(relaxed, c3, 1);
+        sim.advance(200);
+        nsNoBooks = timeSteps(sim, opt.timedSteps);
+      }
+      std::printf("%8zu %-12s %9.1f %9.1f %8.2fx %9.1f %7.2fx %8.2f\n", relaxed.positions.size(),
+                  friction ? "frictional" : "frictionless", ns1, ns2, ns1 / ns2, nsNoBooks,
+                  kLammpsUsPerParticleStep * 1e3 / (friction ? ns1 : nsNoBooks), pairsPerSphere);
+    }
+  }
+  std::printf("(vsLAMMPS: LAMMPS gran/hooke's %.2f us per particle-step at N = 1e3 over ours; frictionless rows use"
+              " the build without energy books, which LAMMPS does not keep either)\n",
+              kLammpsUsPerParticleStep);
+}
+
+void relaxation(const Options& opt) {
+  std::printf("\n== Time to static equilibrium, N ~ 1000 (unbalanced < 1e-3, E_kin/E_el < 1e-4, walls within 1%%)\n");
+  std::printf("   error columns: how far the final state is from the same run continued to 100x tighter tolerances\n");
+  std::printf("%-8s %8s %4s %9s %8s %9s %9s %9s %9s %9s\n", "method", "pR/Kn", "seed", "steps", "seconds",
+              "unbal", "wallErr", "dPhi", "dMeanE", "status");
+  for (Relaxation m : opt.methods)
+    for (double pr : opt.pressures) {
+      double sumSec = 0, maxSec = 0;
+      std::int64_t sumSteps = 0;
+      for (int seed = 1; seed <= opt.seeds; ++seed) {
+        Sample sample = letterSample(opt.smoke ? 200 : 1000, static_cast<std::uint64_t>(seed));
+        SimulationConfig c = letterConfig(pr);
+        c.relaxation.method = m;
+        c.tolerances.maxSteps = opt.smoke ? 20000 : 1500000;
+        Simulation sim(sample, c, static_cast<std::uint64_t>(seed));
+        RunResult r = sim.relax();
+        const Observables o = r.final;
+        const double meanE = o.energy.elastic() / static_cast<double>(std::max<std::int64_t>(1, o.contacts + o.wallContacts));
+        // Continue to tight tolerances to measure the convergence error the stopping rule leaves.
+        State st = sim.saveState();
+        st.config.tolerances.unbalancedForce *= 0.01;
+        st.config.tolerances.kineticRatio *= 0.01;
+        st.config.tolerances.wallStress *= 0.01;
+        sim.restoreState(st);
+        RunResult tight = sim.relax();
+        const Observables& t = tight.final;
+        const double meanEt = t.energy.elastic() / static_cast<double>(std::max<std::int64_t>(1, t.contacts + t.wallContacts));
+        std::printf("%-8s %8.0e %4d %9lld %8.3f %9.2e %9.2e %9.2e %9.2e %9s\n", relaxationName(m), pr, seed,
+                    static_cast<long long>(r.steps), r.wallSeconds, o.unbalancedForce, o.wallStressError,
+                    std::abs(o.packingFraction - t.packingFraction) / t.packingFraction,
+                    std::abs(meanE - meanEt) / meanEt, runStatusName(r.status));
+        sumSec += r.wallSeconds;
+        maxSec = std::max(maxSec, r.wallSeconds);
+        sumSteps += r.steps;
+      }
+      std::printf("%-8s %8.0e mean %9lld %8.3f (max %.3f s)\n", relaxationName(m), pr,
+                  static_cast<long long>(sumSteps / opt.seeds), sumSec / opt.seeds, maxSec);
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "%s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--smoke") {
+      opt.smoke = true;
+      opt.sizes = {300};
+      opt.pressures = {1e-3};
+      opt.seeds = 1;
+      opt.timedSteps = 200;
+    } else if (a == "--sizes") {
+      opt.sizes.clear();
+      for (auto& s : split(next())) opt.sizes.push_back(std::atof(s.c_str()));
+    } else if (a == "--methods") {
+      opt.methods.clear();
+      for (auto& s : split(next())) opt.methods.push_back(parseMethod(s));
+    } else if (a == "--pressures") {
+      opt.pressures.clear();
+      for (auto& s : split(next())) opt.pressures.push_back(std::atof(s.c_str()));
+    } else if (a == "--seeds") {
+      opt.seeds = std::atoi(next().c_str());
+    } else if (a == "--help") {
+      std::printf("usage: bench_engine [--smoke] [--sizes N,..] [--methods fire,local,viscous,dashpot]"
+                  " [--pressures pR/Kn,..] [--seeds K]\n");
+      return 0;
+    } else {
+      std::fprintf(stderr, "unknown option %s (see --help)\n", a.c_str());
+      return 2;
+    }
+  }
+  try {
+    throughput(opt);
+    relaxation(opt);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
