@@ -105,23 +105,28 @@ TEST(MlFit, MuAtZeroIsTheNormalBoundaryCase) {
 }
 
 TEST(MlFit, MaxwellBoltzmannDataDegenerateIntoTheMbLimit) {
+  // Under MB, 2 dlnL(BE, MB) < 2.706 with probability 0.95 per data set, so the flag is required in at least
+  // 3 of 4 sets (fails by chance with probability 1.4%); whenever it is set, mu has no symmetric error.
   es::Rng rng(7);
-  int atInfinity = 0;
+  int atInfinity = 0, degenerate = 0;
   for (int r = 0; r < 4; ++r) {
     const auto e = es::sampleMaxwellBoltzmann(es::MaxwellBoltzmannEnergy(2.0), 50000, rng);
     const auto f = es::fitBoseEinsteinMl(e);
     ASSERT_TRUE(f.ok) << f.message;
-    // With no BE signal the MB limit is never excluded here (2 dlnL < 2.706 has probability 0.95 per set).
-    EXPECT_TRUE(f.degenerateToMB) << f.message;
+    EXPECT_NEAR(f.beta, 2.0, 4.0 * f.betaError);
+    if (!f.degenerateToMB) continue;
+    ++degenerate;
     EXPECT_TRUE(std::isnan(f.muError));
     EXPECT_LE(f.muUpperLimit95, 0.0);
-    EXPECT_NEAR(f.beta, 2.0, 4.0 * f.betaError);
-    atInfinity += std::isinf(f.mu) ? 1 : 0;
+    EXPECT_NE(f.message.find("MB limit"), std::string::npos) << f.message;
     if (std::isinf(f.mu)) {
+      ++atInfinity;
       EXPECT_EQ(f.lrAgainstMB, 0.0);
     }
   }
-  EXPECT_GE(atInfinity, 1);  // about half of MB samples have their maximum exactly at the limit
+  EXPECT_GE(degenerate, 3);
+  // (That about half of MB samples peak exactly at the limit is tested over 300 replicas in test_bootstrap.)
+  RecordProperty("maxima_at_the_limit", atInfinity);
 }
 
 TEST(MlFit, SmallSamplesStillConvergeAndLargeOnesAreFast) {
