@@ -61,10 +61,15 @@ std::uint64_t fnv(std::uint64_t h, const void* p, std::size_t n) {
 
 }  // namespace
 
-double Simulation::automaticTimeStep(const SimulationConfig& c, double minMass) {
+double Simulation::automaticTimeStep(const SimulationConfig& c, double minMass, double gn) {
+  // Lightest sphere on the stiffest contact; a dashpot of damping ratio zeta (for two of the lightest
+  // spheres) lowers the stability limit of the explicit scheme by sqrt(1 + zeta^2) - zeta.
   const double k = std::max(c.material.kn, c.material.wallKn);
-  return c.integration.dtFactor * std::sqrt(minMass / k);
+  const double zeta = gn / (2 * std::sqrt(0.5 * minMass * k));
+  return c.integration.dtFactor * std::sqrt(minMass / k) * (std::sqrt(1 + zeta * zeta) - zeta);
 }
+
+double Simulation::automaticStep_() const { return automaticTimeStep(s_.config, impl_->minMass, impl_->cp.gn); }
 
 Simulation::Simulation(const Sample& sample, const SimulationConfig& config, std::uint64_t sampleSeed)
     : impl_(std::make_unique<Impl>()) {
@@ -177,9 +182,7 @@ void Simulation::restoreDerived_() {
   cp.mu = m.mu;
   cp.kt = m.ktOverKn * m.kn;
   cp.gt = m.gtOverGn * cp.gn;
-  const double k = std::max(cp.kn, cp.kw);
-  s_.dt0 = s_.config.integration.dt > 0 ? s_.config.integration.dt
-                                        : s_.config.integration.dtFactor * std::sqrt(impl_->minMass / k);
+  s_.dt0 = s_.config.integration.dt > 0 ? s_.config.integration.dt : automaticStep_();
   impl_->viscousC = 2 * s_.config.relaxation.viscousZeta * std::sqrt(cp.kn / impl_->meanMass);
 }
 
@@ -969,6 +972,11 @@ Observables Simulation::observables() const {
     }
     o.rattlers = nr;
     o.coordinationNonRattler = N > nr ? static_cast<double>(sumc) / static_cast<double>(N - nr) : 0;
+    for (std::int64_t i = 0; i < N; ++i)
+      if (rattler[s_.id[i]]) {
+        o.kineticRattlers += 0.5 * norm2(s_.v[i]) / s_.invMass[i];
+        if (frictional()) o.kineticRattlers += 0.5 * norm2(s_.omega[i]) / s_.invInertia[i];
+      }
   }
   o.coordination = 2.0 * static_cast<double>(o.contacts) / static_cast<double>(N);
 
@@ -980,7 +988,9 @@ Observables Simulation::observables() const {
   o.packingFraction = vs / o.volume;
   o.unbalancedForce = o.meanContactForce > 0 ? (sumNet / static_cast<double>(N)) / o.meanContactForce
                                              : (sumNet > 0 ? INFINITY : 0.0);
-  o.kineticRatio = e.elastic() > 0 ? e.kinetic() / e.elastic() : (e.kinetic() > 0 ? INFINITY : 0.0);
+  // Rattlers carry no load: their motion does not disturb the contact network, so it is left out.
+  const double keNet = std::max(e.kinetic() - o.kineticRattlers, 0.0);
+  o.kineticRatio = e.elastic() > 0 ? keNet / e.elastic() : (keNet > 0 ? INFINITY : 0.0);
 
   const WallControl& wc = s_.config.walls;
   o.rampDone = wc.rampTime <= 0 || s_.time >= s_.walls.rampStart + wc.rampTime;

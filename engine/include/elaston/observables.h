@@ -53,7 +53,8 @@ struct Observables {
   std::int64_t rattlers = 0;      ///< spheres with fewer than rattlerThreshold contacts, found iteratively
   double coordinationNonRattler = 0;  ///< mean contacts (walls included) of the non-rattlers
   double unbalancedForce = 0;     ///< mean |net force| / mean |contact force|
-  double kineticRatio = 0;        ///< E_kin / E_elastic
+  double kineticRatio = 0;        ///< E_kin of the load-bearing spheres and the walls / E_elastic
+  double kineticRattlers = 0;     ///< E_kin of the rattlers (left out of kineticRatio)
   double wallStressError = 0;     ///< max relative error of the wall stresses against their targets
   double meanContactForce = 0;
   bool rampDone = false;

@@ -86,9 +86,10 @@ struct Tolerances {
 };
 
 struct IntegrationParams {
-  /// dt = dtFactor * sqrt(m_min / k_max) unless dt > 0 is given. With the letter's Kn = 1e4 and
-  /// m = pi/6 this gives 1.09e-3 at 0.15 (the letter used 1e-3). Velocity Verlet is stable for
-  /// omega_max dt < 2; a sphere with 12 contacts has omega_max^2 <~ 8 k / m, so the limit is ~0.7.
+  /// dt = dtFactor sqrt(m_min / k_max) (sqrt(1 + zeta^2) - zeta) unless dt > 0 is given, zeta the
+  /// dashpot's damping ratio for two of the lightest spheres. With the letter's Kn = 1e4, Gn = 16 and
+  /// m = pi/6 (zeta = 0.156) this gives 9.3e-4 at 0.15 (the letter used 1e-3). Velocity Verlet is
+  /// stable for omega_max dt < 2; a sphere with 12 contacts has omega_max^2 <~ 8 k / m: limit ~0.7.
   double dtFactor = 0.15;  ///< (0, 0.7]
   double dt = 0.0;         ///< fixed time step if > 0
   double skin = 0.1;       ///< Verlet skin in mean diameters, (0, 2]

@@ -90,8 +90,8 @@ class Simulation {
   /// A 64-bit hash of positions, velocities, walls and time (determinism tests).
   std::uint64_t stateHash() const;
 
-  /// dt = dtFactor * sqrt(m_min / k_max) for a configuration and radii/densities.
-  static double automaticTimeStep(const SimulationConfig& c, double minMass);
+  /// dt = dtFactor sqrt(m_min / k_max) (sqrt(1 + zeta^2) - zeta), zeta the damping ratio of gn.
+  static double automaticTimeStep(const SimulationConfig& c, double minMass, double gn);
 
  private:
   struct Impl;
@@ -107,6 +107,7 @@ class Simulation {
   double elasticEnergy_() const;
   RunResult relaxTo_(const Tolerances& tol, const std::function<bool(const Observables&)>& progress);
   double meanRadius_() const;
+  double automaticStep_() const;
   template <class F>
   void lanes_(F&& task);
   void reduceChunk_(std::int32_t i0, std::int32_t i1, detail::ChunkSums& cs);
