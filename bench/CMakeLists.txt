@@ -2,6 +2,4 @@
 if(NOT ELASTON_STATS_ONLY)
   add_subdirectory(engine)
 endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stats/CMakeLists.txt) # TEMP: bench/stats is being written
-  add_subdirectory(stats)
-endif()
+add_subdirectory(stats)
