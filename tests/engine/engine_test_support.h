@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "elaston/observables.h"
+#include "elaston/params.h"
 #include "elaston/sample.h"
 #include "elaston/simulation.h"
 #include "elaston/types.h"
@@ -32,6 +33,19 @@ inline Sample hcpCube(double L, double keep, std::uint64_t seed) {
 /// Mass of a sphere of radius r and density rho.
 inline double sphereMass(double r, double rho = 1.0) {
   return rho * 4.0 / 3.0 * M_PI * r * r * r;
+}
+
+/// The documented automatic time step (params.h): dtFactor sqrt(m_min / k_max) (sqrt(1 + zeta^2) - zeta),
+/// zeta = gn / (2 sqrt(m_eff k_max)) the dashpot's damping ratio for two of the lightest spheres.
+inline double automaticDt(const SimulationConfig& c, double minMass) {
+  const double k = std::max(c.material.kn, c.material.wallKn);
+  double gn = c.material.gn;
+  if (c.material.restitution > 0) {
+    const double le = std::log(c.material.restitution);
+    gn = 2 * std::sqrt(0.5 * minMass * c.material.kn) * (-le) / std::sqrt(M_PI * M_PI + le * le);
+  }
+  const double zeta = gn / (2 * std::sqrt(0.5 * minMass * k));
+  return c.integration.dtFactor * std::sqrt(minMass / k) * (std::sqrt(1 + zeta * zeta) - zeta);
 }
 
 /// FNV-1a over the bit patterns of doubles, byte order fixed (least significant byte first), so that

@@ -17,7 +17,7 @@ bool cleanStatus(const RunResult& r) {
 }
 
 // Proves: Kn = 1e8 (10^4 times the letter's) with the automatic time step relaxes without blow-up at
-// the same p R / Kn = 1e-4: dt follows sqrt(m / Kn), so the run takes as many steps as at Kn = 1e4; the
+// the same p R / Kn = 1e-4: dt follows sqrt(m / Kn) (the documented formula), and the
 // wall stresses meet the tolerance and the Love-Weber stress equals the pressure within 1%.
 TEST(HardCases, VeryStiffContactsWithAutomaticTimeStep) {
   SimulationConfig cfg;
@@ -25,7 +25,7 @@ TEST(HardCases, VeryStiffContactsWithAutomaticTimeStep) {
   const double p = 1e-4 * cfg.material.kn / 0.5;
   cfg.walls.setHydrostatic(p);
   Simulation sim(test::hcpCube(6, 0.8, 2), cfg);
-  EXPECT_NEAR(sim.state().dt0, 0.15 * std::sqrt(test::sphereMass(0.5) / 1e8), 1e-18);
+  EXPECT_NEAR(sim.state().dt0, test::automaticDt(cfg, test::sphereMass(0.5)), 1e-12 * sim.state().dt0);
   const RunResult r = sim.relax();
   report("kn1e8.steps", static_cast<double>(r.steps));
   report("kn1e8.seconds", r.wallSeconds);
@@ -35,6 +35,24 @@ TEST(HardCases, VeryStiffContactsWithAutomaticTimeStep) {
   EXPECT_LT(r.final.wallStressError, cfg.tolerances.wallStress);
   EXPECT_NEAR(r.final.meanStress, p, 0.01 * p);
   EXPECT_TRUE(test::stateFinite(sim.state()));
+}
+
+// Proves: the automatic time step is the documented damping-aware formula dtFactor sqrt(m/k)
+// (sqrt(1 + zeta^2) - zeta): 9.3e-4 for the letter's numbers (zeta = 0.156), below the undamped
+// 0.15 sqrt(m/k) = 1.09e-3; the same through Simulation::automaticTimeStep; a fixed dt overrides it.
+TEST(HardCases, AutomaticTimeStepIsTheDocumentedDampingAwareFormula) {
+  SimulationConfig cfg;
+  const double m = test::sphereMass(0.5);
+  Simulation sim(test::hcpCube(4, 1.0, 1), cfg);
+  report("automaticDt.letter", sim.state().dt0);
+  EXPECT_NEAR(sim.state().dt0, test::automaticDt(cfg, m), 1e-12 * sim.state().dt0);
+  EXPECT_NEAR(sim.state().dt0, 9.3e-4, 0.05e-4);
+  EXPECT_NEAR(Simulation::automaticTimeStep(cfg, m, cfg.material.gn), sim.state().dt0,
+              1e-12 * sim.state().dt0);
+  cfg.material.gn = 0;
+  EXPECT_NEAR(Simulation(test::hcpCube(4, 1.0, 1), cfg).state().dt0, 0.15 * std::sqrt(m / 1e4), 1e-15);
+  cfg.integration.dt = 2e-4;
+  EXPECT_EQ(Simulation(test::hcpCube(4, 1.0, 1), cfg).state().dt0, 2e-4);
 }
 
 // Proves: from p R / Kn = 5e-7 to 5e-2 (p = 1e-2 ... 1e3 at Kn = 1e4, L = 5) a relaxation ends cleanly:
@@ -163,7 +181,9 @@ TEST(HardCases, KnUpHundredfoldAndPressureDownTenfoldMidRun) {
   sim.setKn(1e6);
   sim.setTargetStress({0.2, 0.2, 0.2});
   const Observables jumped = sim.observables();
-  EXPECT_NEAR(sim.state().dt0, dt0 / 10, 1e-12 * dt0);
+  SimulationConfig stiff = cfg;
+  stiff.material.kn = 1e6;
+  EXPECT_NEAR(sim.state().dt0, test::automaticDt(stiff, test::sphereMass(0.5)), 1e-12 * dt0);
   // The stored energy scales with Kn at fixed overlaps, and the jump is booked.
   EXPECT_NEAR(jumped.energy.elasticNormal, 100 * before.energy.elasticNormal,
               1e-9 * jumped.energy.elasticNormal);

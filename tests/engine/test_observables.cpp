@@ -10,6 +10,26 @@ namespace {
 
 using test::report;
 
+// Rattlers as documented: spheres with fewer than `threshold` contacts (walls included), removed
+// iteratively. Returns the flags (sample-id order) and the contact count of each non-rattler.
+std::vector<char> rattlersOf(const std::vector<Elaston>& el, std::size_t N, std::vector<int>& count,
+                             int threshold = 4) {
+  std::vector<char> rattler(N, 0);
+  for (bool changed = true; changed;) {
+    changed = false;
+    count.assign(N, 0);
+    for (const auto& e : el) {
+      const auto a = static_cast<std::size_t>(e.a);
+      if (rattler[a] || (e.b >= 0 && rattler[static_cast<std::size_t>(e.b)])) continue;
+      ++count[a];
+      if (e.b >= 0) ++count[static_cast<std::size_t>(e.b)];
+    }
+    for (std::size_t i = 0; i < N; ++i)
+      if (!rattler[i] && count[i] < threshold) rattler[i] = 1, changed = true;
+  }
+  return rattler;
+}
+
 class RelaxedLetterSample : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -65,26 +85,13 @@ TEST_F(RelaxedLetterSample, RattlersAndCountsRecomputedFromElastons) {
   EXPECT_EQ(sphereContacts, o.contacts);
   EXPECT_EQ(wallContacts, o.wallContacts);
   EXPECT_DOUBLE_EQ(o.coordination, 2.0 * static_cast<double>(sphereContacts) / static_cast<double>(N));
-  std::vector<char> rattler(N, 0);
-  for (bool changed = true; changed;) {
-    changed = false;
-    std::vector<int> count(N, 0);
-    for (const auto& e : el) {
-      const auto a = static_cast<std::size_t>(e.a);
-      if (rattler[a] || (e.b >= 0 && rattler[static_cast<std::size_t>(e.b)])) continue;
-      ++count[a];
-      if (e.b >= 0) ++count[static_cast<std::size_t>(e.b)];
-    }
-    for (std::size_t i = 0; i < N; ++i)
-      if (!rattler[i] && count[i] < 4) rattler[i] = 1, changed = true;
-    if (!changed) {
-      std::int64_t nr = 0, sum = 0;
-      for (std::size_t i = 0; i < N; ++i) rattler[i] ? ++nr : sum += count[i];
-      EXPECT_EQ(nr, o.rattlers);
-      EXPECT_NEAR(o.coordinationNonRattler,
-                  static_cast<double>(sum) / static_cast<double>(static_cast<std::int64_t>(N) - nr), 1e-12);
-    }
-  }
+  std::vector<int> count;
+  const auto rattler = rattlersOf(el, N, count);
+  std::int64_t nr = 0, sum = 0;
+  for (std::size_t i = 0; i < N; ++i) rattler[i] ? ++nr : sum += count[i];
+  EXPECT_EQ(nr, o.rattlers);
+  EXPECT_NEAR(o.coordinationNonRattler,
+              static_cast<double>(sum) / static_cast<double>(static_cast<std::int64_t>(N) - nr), 1e-12);
 }
 
 // Proves: each elaston's energy is 1/2 kn overlap^2 (walls: the same kn), the energies sum to
@@ -127,7 +134,8 @@ TEST_F(RelaxedLetterSample, ElastonEnergiesAreHalfKnOverlapSquaredAndSumToTheLed
 
 // Proves: the scalar observables are what their documentation says, recomputed from the snapshot and
 // the state: Love-Weber stress (1/V) sum f n (x) l, its mean, packing fraction, wall stresses (force on
-// the wall / face area), mean contact force, unbalanced-force and kinetic-energy ratios.
+// the wall / face area), mean contact force, unbalanced-force ratio, and the kinetic-energy ratio of
+// the load-bearing spheres and walls (the rattlers' kinetic energy left out and reported apart).
 TEST_F(RelaxedLetterSample, ScalarObservablesRecomputed) {
   const auto snap = sim_->snapshot();
   const Observables& o = snap->observables;
@@ -161,7 +169,15 @@ TEST_F(RelaxedLetterSample, ScalarObservablesRecomputed) {
   for (const Vec3& f : st.f) net += norm(f);
   EXPECT_NEAR(o.unbalancedForce, net / static_cast<double>(st.f.size()) / o.meanContactForce,
               1e-12 * o.unbalancedForce);
-  EXPECT_NEAR(o.kineticRatio, o.energy.kinetic() / o.energy.elastic(), 1e-12 * o.kineticRatio);
+  // kineticRatio leaves out the rattlers' kinetic energy (they carry no load), reported apart.
+  std::vector<int> count;
+  const auto rattler = rattlersOf(snap->elastons, st.x.size(), count);
+  double keRattlers = 0;
+  for (std::size_t k = 0; k < st.x.size(); ++k)
+    if (rattler[static_cast<std::size_t>(st.id[k])]) keRattlers += 0.5 * norm2(st.v[k]) / st.invMass[k];
+  EXPECT_NEAR(o.kineticRattlers, keRattlers, 1e-12 * o.energy.kinetic());
+  EXPECT_NEAR(o.kineticRatio, (o.energy.kinetic() - keRattlers) / o.energy.elastic(), 1e-9 * o.kineticRatio);
+  report("letter.kineticRattlersOverTotal", keRattlers / o.energy.kinetic());
   // Snapshot positions are in sample-id order.
   for (std::size_t k = 0; k < st.x.size(); ++k)
     EXPECT_EQ(snap->positions[static_cast<std::size_t>(st.id[k])], st.x[k]);
