@@ -13,9 +13,9 @@ void frictionlessKernel(const State& s, std::int32_t b, std::int32_t e, Vec3* __
   const std::int32_t* __restrict pi = s.list.pi.data();
   const std::int32_t* __restrict pj = s.list.pj.data();
   const Vec3* __restrict x = s.x.data();
-  const Vec3* __restrict v = s.v.data();
+  const Vec3* __restrict v = p.dashV ? p.dashV : s.v.data();
   const double* __restrict R = s.radius.data();
-  const double kn = p.kn, gn = p.gn;
+  const double kn = p.kn, gn = p.gn, dt = p.dt;
   for (std::int32_t k = b; k < e; ++k) {
     const std::int32_t i = pi[k], j = pj[k];
     const double dx = x[i].x - x[j].x, dy = x[i].y - x[j].y, dz = x[i].z - x[j].z;
@@ -24,7 +24,8 @@ void frictionlessKernel(const State& s, std::int32_t b, std::int32_t e, Vec3* __
     const double inv = 1.0 / r;
     const double vn = ((v[i].x - v[j].x) * dx + (v[i].y - v[j].y) * dy + (v[i].z - v[j].z) * dz) * inv;
     const bool touching = delta > 0.0;
-    const double fn = touching ? kn * delta - gn * vn : 0.0;
+    const double fd = dashpotForce(gn, vn, delta, dt);
+    const double fn = touching ? kn * delta + fd : 0.0;
     const double fs = fn * inv;
     F[i].x += fs * dx;
     F[i].y += fs * dy;
@@ -33,7 +34,7 @@ void frictionlessKernel(const State& s, std::int32_t b, std::int32_t e, Vec3* __
     F[j].y -= fs * dy;
     F[j].z -= fs * dz;
     if constexpr (Book) {
-      const double ds = touching ? -gn * vn * inv : 0.0;
+      const double ds = touching ? fd * inv : 0.0;
       FD[i].x += ds * dx;
       FD[i].y += ds * dy;
       FD[i].z += ds * dz;
@@ -70,10 +71,17 @@ void pairForcesFrictional(State& s, std::int32_t b, std::int32_t e, Vec3* F, Vec
     }
     const Vec3 n = d * (1.0 / r);
     // Velocity of i's surface relative to j's at the contact point (contact point at -R_i n from i).
+    // The spring advances with the half-step velocity (the displacement over the step); the dashpots
+    // see the predicted full-step translational velocity.
     const Vec3 vrel = s.v[i] - s.v[j] - cross(s.omega[i] * s.radius[i] + s.omega[j] * s.radius[j], n);
+    const Vec3 vd = p.dashV ? p.dashV[i] - p.dashV[j] - cross(s.omega[i] * s.radius[i] + s.omega[j] * s.radius[j], n)
+                            : vrel;
     const double vn = dot(vrel, n);
     const Vec3 vt = vrel - n * vn;
-    const double fn = p.kn * delta - p.gn * vn;
+    const double vnd = dot(vd, n);
+    const Vec3 vtd = vd - n * vnd;
+    const double fdn = dashpotForce(p.gn, vnd, delta, p.dt);
+    const double fn = p.kn * delta + fdn;
     Vec3 ft;
     if (advance) {
       // Keep the spring in the tangent plane as the contact rotates, with its length preserved.
@@ -82,23 +90,22 @@ void pairForcesFrictional(State& s, std::int32_t b, std::int32_t e, Vec3* F, Vec
       const double len1 = norm(xi);
       if (len1 > 0) xi *= len0 / len1;
       xi += vt * p.dt;
-      ft = xi * (-p.kt) - vt * p.gt;
+      ft = xi * (-p.kt) - vtd * p.gt;
       const double ftMax = p.mu * std::max(fn, 0.0);
       const double ftLen = norm(ft);
       if (ftLen > ftMax) {
         // Sliding: the force sits on the Coulomb cone and the spring is cut back to match it.
         ft *= (ftLen > 0 ? ftMax / ftLen : 0.0);
-        xi = (ft + vt * p.gt) * (-1.0 / p.kt);
+        xi = (ft + vtd * p.gt) * (-1.0 / p.kt);
       }
     } else {
-      ft = xi * (-p.kt) - vt * p.gt;
+      ft = xi * (-p.kt) - vtd * p.gt;
     }
     const Vec3 fij = n * fn + ft;
     F[i] += fij;
     F[j] -= fij;
-    const Vec3 fdn = n * (-p.gn * vn);
-    FD[i] += fdn;
-    FD[j] -= fdn;
+    FD[i] += n * fdn;
+    FD[j] -= n * fdn;
     FT[i] += ft;
     FT[j] -= ft;
     const Vec3 tq = cross(n, ft) * (-1.0);
@@ -113,7 +120,8 @@ void wallForces(const State& s, std::int32_t i0, std::int32_t i1, Vec3* F, Vec3*
     const auto& cand = s.list.wall[w];
     const int a = wallAxis(w);
     const bool high = wallIsHigh(w);
-    const double X = s.walls.position[w], V = s.walls.velocity[w];
+    const double X = s.walls.position[w], V = p.dashWallV ? p.dashWallV[w] : s.walls.velocity[w];
+    const Vec3* vel = p.dashV ? p.dashV : s.v.data();
     auto it = std::lower_bound(cand.begin(), cand.end(), i0);
     double fw = 0, fdw = 0;
     for (; it != cand.end() && *it < i1; ++it) {
@@ -122,9 +130,9 @@ void wallForces(const State& s, std::int32_t i0, std::int32_t i1, Vec3* F, Vec3*
       const double delta = s.radius[i] - dist;
       if (delta <= 0.0) continue;
       // Normal points from the wall into the sample; vn > 0 when the sphere leaves the wall.
-      const double vn = high ? V - s.v[i][a] : s.v[i][a] - V;
-      const double fn = p.kw * delta - p.gn * vn;
-      const double fd = -p.gn * vn;
+      const double vn = high ? V - vel[i][a] : vel[i][a] - V;
+      const double fd = dashpotForce(p.gn, vn, delta, p.dt);
+      const double fn = p.kw * delta + fd;
       const double sgn = high ? -1.0 : 1.0;  // direction of the force on the sphere along +axis
       F[i][a] += sgn * fn;
       fw -= sgn * fn;

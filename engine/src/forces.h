@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 
 #include "elaston/state.h"
 
@@ -9,7 +10,22 @@ namespace elaston::detail {
 
 struct ContactParams {
   double kn = 0, gn = 0, kw = 0, kt = 0, gt = 0, mu = 0, dt = 0;
+  /// Velocities the dashpots see: the predicted full-step velocities v(t + dt/2) + dt/2 a(t) during a
+  /// step (the half-step velocity lags by dt/2, a first-order error), the state's velocities otherwise.
+  const Vec3* dashV = nullptr;
+  const double* dashWallV = nullptr;
 };
+
+/// The normal dashpot force -gn v_n, corrected for a contact that begins or ends within the window
+/// [t - dt/2, t + dt/2] over which velocity Verlet applies the force of time t: with tau = delta/|v_n|
+/// the time since onset (or until release), the window holds the contact for a fraction 1/2 + tau/dt
+/// of its length when tau < dt (assuming v_n steady over one step). Without it the dashpot impulse of
+/// every collision is off by O(gn v dt) and restitution converges only at first order.
+inline double dashpotForce(double gn, double vn, double delta, double dt) {
+  const double full = -gn * vn;
+  const double part = -gn * (0.5 * vn + std::copysign(delta, vn) / dt);
+  return delta < std::abs(vn) * dt ? part : full;
+}
 
 /// Frictionless sphere-sphere forces of pairs [b, e) of the list, added into F. Returns the energy the
 /// dashpots took during this step (gn v_n^2 dt summed over contacts).

@@ -19,6 +19,7 @@ void SampleSpec::validate() const {
   requireRange("sample.lz", lz, 1, Bound::Closed, 1e4, Bound::Closed);
   requireRange("sample.keep", keep, 0, Bound::Open, 1, Bound::Closed);
   requireRange("sample.targetCount", static_cast<double>(targetCount), 0, Bound::Closed, 1e9, Bound::Closed);
+  requireRange("sample.jitter", jitter, 0, Bound::Closed, 0.1, Bound::Closed);
   if (poly == Polydispersity::Uniform)
     requireRange("sample.polyWidth", polyWidth, 0, Bound::Closed, 1, Bound::Open);
   else if (poly == Polydispersity::Lognormal)
@@ -81,7 +82,8 @@ Sample buildHcpSample(const SampleSpec& spec) {
     }
   }
   const double rMax = *std::max_element(radii.begin(), radii.end());
-  const double scale = std::max(1.0, rMax / R0);  // lattice spacing stretched so nothing overlaps
+  // Lattice spacing stretched so nothing overlaps, also after the jitter.
+  const double scale = std::max(1.0, rMax / R0) * (1.0 + 2.0 * spec.jitter);
 
   // HCP (ABAB stacking): x = [2i + ((j + k) mod 2)] R, y = sqrt(3) [j + (k mod 2) / 3] R,
   // z = 2 sqrt(6) / 3 k R, shifted so that the sites start at R from the origin.
@@ -95,14 +97,26 @@ Sample buildHcpSample(const SampleSpec& spec) {
   };
   s.positions.reserve(kept.size());
   for (auto n : kept) s.positions.push_back(site(n));
+  if (spec.jitter > 0) {
+    const double jr = spec.jitter * spec.diameter;
+    for (auto& p : s.positions) {
+      Vec3 d;
+      do {
+        d = {2 * rng.uniform() - 1, 2 * rng.uniform() - 1, 2 * rng.uniform() - 1};
+      } while (norm2(d) > 1.0);
+      p += d * jr;
+    }
+  }
   s.radii = std::move(radii);
 
   // Walls start at the bounding box of all sites (kept or not), so that thinning does not move them.
   const double xmax = R * (1.0 + 2.0 * (s.nx - 1) + ((s.ny > 1 || s.nz > 1) ? 1.0 : 0.0)) + R;
   const double ymax = R * (1.0 + std::sqrt(3.0) * ((s.ny - 1) + (s.nz > 1 ? 1.0 / 3.0 : 0.0))) + R;
   const double zmax = R * (1.0 + 2.0 * std::sqrt(6.0) / 3.0 * (s.nz - 1)) + R;
-  s.box.lo = {0, 0, 0};
-  s.box.hi = {xmax, ymax, zmax};
+  // The jitter may move a sphere by up to jitter * d beyond its site: the walls give it that room.
+  const double room = spec.jitter * spec.diameter;
+  s.box.lo = {-room, -room, -room};
+  s.box.hi = {xmax + room, ymax + room, zmax + room};
   // A polydisperse sphere larger than R0 * scale cannot exist (scale >= rMax / R0), so all fit.
   return s;
 }

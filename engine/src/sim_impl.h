@@ -1,6 +1,7 @@
 // Internals shared by the simulation's source files (not part of the public API).
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "elaston/simulation.h"
@@ -40,6 +41,8 @@ struct Simulation::Impl {
   std::vector<std::int32_t> chunkBegin;          // sphere chunks for the per-sphere passes
   // Derived contact parameters (functions of the configuration and the radii).
   detail::ContactParams cp;
+  std::vector<Vec3> vp;               // predicted full-step velocities for the dashpots (per step)
+  std::array<double, 6> wallVp{};
   double meanMass = 0, minMass = 0, viscousC = 0, skinAbs = 0;
 };
 

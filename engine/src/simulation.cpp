@@ -376,6 +376,8 @@ void Simulation::stepOnce() {
 
   // Stage 1: half kick with f(t), then drift; track the largest displacement since the last build.
   auto t0 = Clock::now();
+  if (I.vp.size() != s_.v.size()) I.vp.resize(s_.v.size());
+  Vec3* vp = I.vp.data();
   lanes_([&](int k) {
     ChunkSums& cs = sums[k];
     cs = ChunkSums{};
@@ -387,6 +389,7 @@ void Simulation::stepOnce() {
       const Vec3 weight = g * (1.0 / im);
       halfKick(vi, s_.f[i], books ? &s_.fd[i] : nullptr, fric ? &s_.ft[i] : nullptr, gravity ? &weight : nullptr,
                im, h, method, c, lambda, cs.books);
+      vp[i] = vi + s_.f[i] * (h * im);
       xi.x += dt * vi.x;
       xi.y += dt * vi.y;
       xi.z += dt * vi.z;
@@ -416,6 +419,7 @@ void Simulation::stepOnce() {
   if (movingWalls) {
     wallHalfKick_(h, kb);
     for (int w = 0; w < 6; ++w) {
+      I.wallVp[w] = s_.walls.velocity[w] + h * (s_.walls.force[w] + s_.wallLoadPrev[w]) / s_.walls.mass[w];
       s_.walls.position[w] += dt * s_.walls.velocity[w];
       maxWallDisp = std::max(maxWallDisp, std::abs(s_.walls.position[w] - s_.list.wallRef[w]));
     }
@@ -440,7 +444,9 @@ void Simulation::stepOnce() {
   auto t2 = Clock::now();
   profile_.neighbors += seconds(t1, t2);
 
-  // Stage 3: pair forces (f was zeroed in stage 1).
+  // Stage 3: pair forces (f was zeroed in stage 1); the dashpots see the predicted velocities.
+  I.cp.dashV = vp;
+  I.cp.dashWallV = movingWalls ? I.wallVp.data() : nullptr;
   pairStage_(true);
   auto t3 = Clock::now();
   profile_.forces += seconds(t2, t3);
@@ -488,6 +494,8 @@ void Simulation::stepOnce() {
   }
   s_.walls.force = wf;
   s_.walls.dashForce = wfd;
+  I.cp.dashV = nullptr;
+  I.cp.dashWallV = nullptr;
   double wallP = 0, wallF2 = 0, wallV2 = 0, wallKe = 0;
   if (movingWalls) {
     wallHalfKick_(h, kb);
@@ -599,8 +607,15 @@ std::optional<std::string> Simulation::checkHealth(const Observables& o) const {
       const double L = s_.walls.position[2 * a + 1] - s_.walls.position[2 * a];
       if (!std::isfinite(L) || L <= 0) {
         std::ostringstream os;
-        os << "the box collapsed along axis " << "xyz"[a] << " at step " << s_.step
-           << ": the pressure is too high for the stiffness (p R / kn >~ 0.1); lower the pressure or raise kn";
+        const double pr = std::max({currentAppliedStress(0, s_.time), currentAppliedStress(1, s_.time),
+                                    currentAppliedStress(2, s_.time)}) * meanRadius_() / impl_->cp.kn;
+        os << "the box collapsed along axis " << "xyz"[a] << " at step " << s_.step;
+        if (pr > 0.05)
+          os << ": the pressure is too high for the stiffness (p R / kn = " << pr
+             << "); lower the pressure or raise kn";
+        else
+          os << " (p R / kn = " << pr << " is moderate, so the integration is unstable): the time step " << s_.dt
+             << " is too large; lower integration.dtFactor or set a smaller integration.dt";
         return os.str();
       }
     }

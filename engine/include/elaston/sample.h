@@ -26,6 +26,13 @@ struct SampleSpec {
   /// scaled by R_max / R0 so that no two spheres overlap at the start.
   Polydispersity poly = Polydispersity::None;
   double polyWidth = 0.0;
+  /// Each sphere is displaced uniformly within a ball of radius jitter * diameter, and the lattice
+  /// spacing is stretched by (1 + 2 jitter) so that nothing overlaps, [0, 0.1]. The ideal lattice is
+  /// symmetric: at low pressure (p R / kn <~ 1e-5) its vacancies leave balanced but unstable
+  /// configurations that a relaxation can stop on (measured: at L = 5, p R / kn = 5e-7 and 5e-6, a
+  /// run "converged" on the lattice and then collapsed by 2-3% in packing fraction when continued).
+  /// A displacement of 1e-3 d breaks that symmetry and changes nothing else measurable.
+  double jitter = 1e-3;
 
   /// Throws InvalidParameter naming the bad field and its accepted range.
   void validate() const;
