@@ -22,6 +22,12 @@ add_library(elaston_stats STATIC
   src/tail_fit.cpp
   src/regression.cpp
   src/ensemble.cpp
+  src/radjai_law.cpp
+  src/force_laws.cpp
+  src/force_law_sampling.cpp
+  src/force_fit_simple.cpp
+  src/mueth_fit.cpp
+  src/force_law_comparison.cpp
 )
 target_include_directories(elaston_stats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

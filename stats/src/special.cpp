@@ -2,6 +2,7 @@
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_sf_gamma.h>
+#include <gsl/gsl_sf_psi.h>
 
 #include <cmath>
 #include <string>
@@ -57,6 +58,25 @@ double lnGamma(double a) {
   const int status = gsl_sf_lngamma_e(a, &r);
   if (status != GSL_SUCCESS) throw NumericalError("lnGamma(" + fmt(a) + ") failed: " + gsl_strerror(status));
   return r.val;
+}
+
+double polygamma(const char* where, int order, double x) {
+  initGsl();
+  gsl_sf_result r;
+  const int status = order == 0 ? gsl_sf_psi_e(x, &r) : gsl_sf_psi_1_e(x, &r);
+  if (status != GSL_SUCCESS)
+    throw NumericalError(std::string(where) + ": polygamma(" + std::to_string(order) + ", " + fmt(x) +
+                         ") failed: " + gsl_strerror(status));
+  return r.val;
+}
+
+double erfcx(double y) {
+  if (y < 5.0) return std::exp(y * y) * std::erfc(y);
+  // erfc(y) = exp(-y^2) / sqrt(pi) * 1 / (y + (1/2) / (y + 1 / (y + (3/2) / (y + 2 / (y + ...))))),
+  // evaluated from the bottom; 40 levels are far more than enough for y >= 5.
+  double t = y;
+  for (int k = 40; k >= 1; --k) t = y + 0.5 * k / t;
+  return 1.0 / (kSqrtPi * t);
 }
 
 double logUpperGamma(double a, double y) {

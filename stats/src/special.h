@@ -26,4 +26,12 @@ double logUpperGamma(double a, double y);
 /// ln Gamma(a) through GSL with the status checked.
 double lnGamma(double a);
 
+/// Digamma psi(x) (order 0) and trigamma psi'(x) (order 1) for x > 0, through GSL with the status checked
+/// (NumericalError naming `where` if GSL fails).
+double polygamma(const char* where, int order, double x);
+
+/// Scaled complementary error function erfcx(y) = exp(y^2) erfc(y) for y >= 0, never overflowing:
+/// exp(y^2) erfc(y) for y < 5, the continued fraction of erfc (Laplace) for y >= 5. Relative error ~1e-15.
+double erfcx(double y);
+
 }  // namespace elaston::stats::detail
