@@ -21,12 +21,14 @@
 
 namespace elaston::test {
 
-/// A thinned HCP cube of side L (diameters), unit diameter.
-inline Sample hcpCube(double L, double keep, std::uint64_t seed) {
+/// A thinned HCP cube of side L (diameters), unit diameter, with the builder's default jitter unless
+/// another one is given (0: the ideal lattice).
+inline Sample hcpCube(double L, double keep, std::uint64_t seed, double jitter = SampleSpec{}.jitter) {
   SampleSpec spec;
   spec.lx = spec.ly = spec.lz = L;
   spec.keep = keep;
   spec.seed = seed;
+  spec.jitter = jitter;
   return buildHcpSample(spec);
 }
 

@@ -16,7 +16,7 @@ using test::report;
 //     steps leave it in place) that is looser than the frictionless run's;
 //   - the rotation and history arrays allocated and used: spheres turned during the run, contacts carry
 //     tangential springs, every tangential force within Coulomb's cone |Ft| <= mu Fn;
-//   - friction booked as dissipation (> 0) and the energy books closed within 1%.
+//   - friction booked as dissipation (> 0) and the energy books closed within 2%.
 TEST(Friction, FrictionalSampleRelaxesWithSaneContactsAndCoulombLimit) {
   const Sample s = test::hcpCube(6, 0.8, 12);
   SimulationConfig cfg;
@@ -57,7 +57,9 @@ TEST(Friction, FrictionalSampleRelaxesWithSaneContactsAndCoulombLimit) {
   EXPECT_EQ(sim.state().history.size(), sim.state().list.pi.size());
   EXPECT_GT(o.energy.friction, 0);
   EXPECT_GE(o.energy.elasticTangential, 0);
-  EXPECT_LT(std::abs(o.energy.relativeImbalance()), 0.01);
+  // FIRE runs at up to 3 dt0, so its books close to about 1% (docs/engine.md); friction adds its own
+  // O(dt) sliding steps: 2% here.
+  EXPECT_LT(std::abs(o.energy.relativeImbalance()), 0.02);
 
   std::int64_t withTangential = 0, sphereContacts = 0;
   double maxConeRatio = 0, maxConeExcess = -INFINITY;

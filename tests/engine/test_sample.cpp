@@ -1,6 +1,7 @@
 // Sample builder: the HCP lattice geometry and site counts of the MechSys generator, thinning
-// statistics, exact counts, reproducibility (golden values that pin the platform-independent
-// generator), polydispersity and the rejection of invalid specs.
+// statistics, exact counts, the symmetry-breaking jitter, reproducibility (golden values that pin the
+// platform-independent generator), polydispersity and the rejection of invalid specs. The lattice
+// tests use jitter = 0 (the ideal lattice); the others the builder's default.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -15,6 +16,10 @@ namespace elaston {
 namespace {
 
 using test::hcpCube;
+
+Sample idealCube(double L, double keep, std::uint64_t seed) {
+  return hcpCube(L, keep, seed, 0.0);
+}
 using test::scanPairs;
 
 // Index of each sphere of `s` among the sites of the unthinned lattice `full` (same spec, keep = 1).
@@ -58,7 +63,7 @@ TEST(SampleBuilder, LatticeSiteCountsMatchTheMechSysGenerator) {
 // box, and the box is the tight bounding box of the sites.
 TEST(SampleBuilder, FullLatticeIsAnHcpClosePackingInsideItsBox) {
   for (double L : {5.0, 10.0, 17.0, 30.0}) {
-    const Sample s = hcpCube(L, 1.0, 1);
+    const Sample s = idealCube(L, 1.0, 1);
     const auto scan = scanPairs(s.positions, s.radii, 1e-9);
     EXPECT_GT(scan.minGap, -1e-12) << "overlap at the start, L = " << L;
     EXPECT_LT(scan.minGap, 1e-12) << "nearest neighbours not in contact, L = " << L;
@@ -100,10 +105,10 @@ TEST(SampleBuilder, FullLatticeIsAnHcpClosePackingInsideItsBox) {
 // several seeds and box sizes, and the total over seeds is within 5 sigma too), keeps only lattice
 // sites, each at most once, in lattice order, and leaves the walls' box unchanged.
 TEST(SampleBuilder, ThinningKeepsTheRequestedFractionBinomially) {
-  const Sample full10 = hcpCube(10, 1.0, 1);
+  const Sample full10 = idealCube(10, 1.0, 1);
   double sumKept = 0, sumSites = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    const Sample s = hcpCube(10, 0.8, seed);
+    const Sample s = idealCube(10, 0.8, seed);
     const double n = static_cast<double>(s.sites), k = static_cast<double>(s.positions.size());
     EXPECT_LT(std::abs(k - 0.8 * n), 5 * std::sqrt(n * 0.8 * 0.2)) << "seed " << seed;
     sumKept += k, sumSites += n;
@@ -127,7 +132,7 @@ TEST(SampleBuilder, ThinningKeepsTheRequestedFractionBinomially) {
 
 // Proves: targetCount gives exactly N distinct lattice sites (1, some, and all of them).
 TEST(SampleBuilder, TargetCountGivesExactlyN) {
-  const Sample full = hcpCube(10, 1.0, 1);
+  const Sample full = idealCube(10, 1.0, 1);
   for (std::int64_t n :
        {std::int64_t{1}, std::int64_t{2}, std::int64_t{500}, std::int64_t{1000}, std::int64_t{1320}}) {
     SampleSpec spec;
@@ -135,6 +140,7 @@ TEST(SampleBuilder, TargetCountGivesExactlyN) {
     spec.targetCount = n;
     spec.keep = 0.5;  // ignored when targetCount >= 1
     spec.seed = 3;
+    spec.jitter = 0;
     const Sample s = buildHcpSample(spec);
     ASSERT_EQ(static_cast<std::int64_t>(s.positions.size()), n);
     const auto idx = siteIndices(s, full);
@@ -188,24 +194,68 @@ TEST(SampleBuilder, GoldenRandomNumbers) {
   EXPECT_EQ(g.normal(), 0x1.a395912c45a0cp+0);
 }
 
-// Proves (GOLDEN): seed 42, L = 10, keep = 0.8 keeps exactly this set of sites and these positions, on
-// every platform. The literals were recorded once; a change means the generator or the lattice moved.
+// Proves (GOLDEN): seed 42, L = 10, keep = 0.8 keeps exactly this set of sites (1074 of 1320) and,
+// with the default jitter (1e-3 d), these positions, on every platform; with jitter 0 the ideal
+// lattice positions. The literals were recorded once; a change means the generator, the lattice or the
+// jitter moved (the kept set does not depend on the jitter: it is drawn first).
 TEST(SampleBuilder, GoldenSeed42L10Keep08) {
+  const Sample s0 = idealCube(10, 0.8, 42);
+  const Sample full = idealCube(10, 1.0, 42);
   const Sample s = hcpCube(10, 0.8, 42);
-  const Sample full = hcpCube(10, 1.0, 42);
-  const auto idx = siteIndices(s, full);
-  std::vector<double> coords;
-  for (const Vec3& p : s.positions) coords.insert(coords.end(), {p.x, p.y, p.z});
-  std::printf("kept %zu, site hash %llu, position hash %llu, first sites:", s.positions.size(),
-              static_cast<unsigned long long>(test::fnvInts(idx)),
-              static_cast<unsigned long long>(test::fnvDoubles(coords)));
+  ASSERT_EQ(SampleSpec{}.jitter, 1e-3) << "the default jitter changed: re-record the golden positions";
+  const auto idx = siteIndices(s0, full);
+  auto coordsOf = [](const Sample& x) {
+    std::vector<double> c;
+    for (const Vec3& p : x.positions) c.insert(c.end(), {p.x, p.y, p.z});
+    return c;
+  };
+  std::printf("kept %zu, site hash %llu, position hash %llu (jitter 0: %llu), first sites:",
+              s.positions.size(), static_cast<unsigned long long>(test::fnvInts(idx)),
+              static_cast<unsigned long long>(test::fnvDoubles(coordsOf(s))),
+              static_cast<unsigned long long>(test::fnvDoubles(coordsOf(s0))));
   for (int i = 0; i < 10; ++i) std::printf(" %lld", static_cast<long long>(idx[static_cast<std::size_t>(i)]));
   std::printf("\n");
   EXPECT_EQ(s.positions.size(), 1074u);
+  EXPECT_EQ(s0.positions.size(), 1074u);
   EXPECT_EQ(test::fnvInts(idx), 4902451164346302705ull);
-  EXPECT_EQ(test::fnvDoubles(coords), 18392166144881378604ull);
+  EXPECT_EQ(test::fnvDoubles(coordsOf(s)), 15532579902477972836ull);
+  EXPECT_EQ(test::fnvDoubles(coordsOf(s0)), 18392166144881378604ull);
+  EXPECT_EQ(s.positions[0], (Vec3{0x1.0071eb0c96415p-1, 0x1.00bba26798c69p-1, 0x1.008723b163fa5p-1}));
   const std::vector<std::int64_t> first(idx.begin(), idx.begin() + 10);
   EXPECT_EQ(first, (std::vector<std::int64_t>{0, 1, 2, 3, 5, 6, 7, 8, 9, 10}));
+}
+
+// Proves: the jitter keeps the same sites as the ideal lattice (drawn after thinning), moves each
+// sphere by at most jitter * d from its site of the lattice stretched by (1 + 2 jitter), uniformly in a
+// ball (mean displacement 3/4 of the radius), never makes two spheres overlap and keeps them in the
+// box, which grows by jitter * d on every side.
+TEST(SampleBuilder, JitterMovesSpheresWithinItsBallWithoutOverlap) {
+  for (double j : {1e-3, 0.05}) {
+    const Sample s0 = idealCube(10, 0.8, 5);
+    const Sample s = hcpCube(10, 0.8, 5, j);
+    ASSERT_EQ(s.positions.size(), s0.positions.size());
+    double maxD = 0, meanD = 0;
+    for (std::size_t i = 0; i < s.positions.size(); ++i) {
+      const double d = norm(s.positions[i] - s0.positions[i] * (1 + 2 * j));
+      maxD = std::max(maxD, d);
+      meanD += d / static_cast<double>(s.positions.size());
+    }
+    EXPECT_LE(maxD, j * (1 + 1e-9)) << "jitter " << j;
+    EXPECT_GT(maxD, 0.9 * j) << "jitter " << j;
+    // |d| of a uniform point in a ball of radius J: mean 3J/4, sd J sqrt(3/80).
+    EXPECT_NEAR(meanD, 0.75 * j, 5 * j * std::sqrt(3.0 / 80.0 / static_cast<double>(s.positions.size())));
+    const auto scan = scanPairs(s.positions, s.radii, 0.0);
+    EXPECT_GE(scan.minGap, -1e-12) << "jitter " << j;
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_NEAR(s.box.lo[a], -j, 1e-12);
+      EXPECT_NEAR(s.box.hi[a], s0.box.hi[a] * (1 + 2 * j) + j, 1e-9);
+    }
+    for (std::size_t i = 0; i < s.positions.size(); ++i)
+      for (int a = 0; a < 3; ++a) {
+        EXPECT_GE(s.positions[i][a] - s.radii[i], s.box.lo[a] - 1e-12);
+        EXPECT_LE(s.positions[i][a] + s.radii[i], s.box.hi[a] + 1e-12);
+      }
+  }
 }
 
 // Proves: uniform and lognormal size spreads give radii inside their documented ranges, actually
@@ -280,6 +330,8 @@ TEST(SampleBuilder, InvalidSpecsThrowNamingFieldAndRange) {
   add("diameter 0", [](SampleSpec& s) { s.diameter = 0; }, {"sample.diameter", "accepted"});
   add("uniform width 1", [](SampleSpec& s) { s.poly = Polydispersity::Uniform, s.polyWidth = 1.0; },
       {"sample.polyWidth", "accepted", "[0, 1)"});
+  add("jitter 0.2", [](SampleSpec& s) { s.jitter = 0.2; }, {"sample.jitter", "accepted", "[0, 0.1]"});
+  add("jitter -1e-3", [](SampleSpec& s) { s.jitter = -1e-3; }, {"sample.jitter", "accepted"});
   add("lognormal width 1.5", [](SampleSpec& s) { s.poly = Polydispersity::Lognormal, s.polyWidth = 1.5; },
       {"sample.polyWidth", "accepted", "[0, 1]"});
   for (const auto& c : cases) {

@@ -87,11 +87,15 @@ Collision collide(double dt, double T0, Material mat, double phase = 0.37) {
 
 // Proves: contact time and restitution of a damped head-on collision match the closed forms within
 // 0.5% at dt = t_c / 50, and converge at a steady order as dt halves (t_c / 25, 50, 100, 200).
-// Observed: both converge at first order (ratio of errors ~2 per halving). Two first-order effects
-// are expected in velocity Verlet here: (1) the dashpot force jumps from 0 to gamma v_n at the contact
-// onset (a force discontinuity inside a step gives an O(dt) impulse error), (2) the dashpot is
-// evaluated with the half-step velocity v(n + 1/2) (the kick-drift-kick scheme has no v(n + 1) when
-// the force is computed), a lag of half a step in a velocity-dependent force -- O(dt) per unit time.
+// Observed: second order for both (error ratio ~4 per halving; at t_c / 50: t_c -0.011%, e -0.10%).
+// Plain velocity Verlet has two first-order errors here, and the engine corrects both:
+// (1) the dashpot force jumps from 0 to gamma v_n at onset (and back at release) inside a step, an
+// O(gamma v dt) impulse error: the engine applies the dashpot over the fraction of the step window the
+// contact covers (forces.h, dashpotForce); (2) the kick-drift-kick scheme has only v(n + 1/2) when the
+// force is computed, half a step of lag in a velocity-dependent force (an extra stiffness
+// gamma (dt/2) omega0^2 that shortens t_c by b dt / 2 = 0.50% at t_c / 50): the engine evaluates the
+// dashpot at the predicted full-step velocity v(n+1/2) + h f(n) / m. Without them (the engine before
+// d0c9d6f) both errors were first order: t_c -0.51% and e -0.78% at t_c / 50 -- this test failed.
 TEST(TwoSpheres, HeadOnContactTimeAndRestitutionMatchClosedForms) {
   Material mat;  // Kn = 1e4, gamma = 16, density 1
   const double m = test::sphereMass(0.5);
@@ -117,21 +121,22 @@ TEST(TwoSpheres, HeadOnContactTimeAndRestitutionMatchClosedForms) {
     const double pE = std::log2(errE[k] / errE[k + 1]);
     report("order.tc." + std::to_string(k), pT);
     report("order.e." + std::to_string(k), pE);
-    // A steady order: the error keeps its sign and halves (first order) every time dt halves.
+    // A steady order: the error keeps its sign and falls by 4 (second order) every time dt halves.
     EXPECT_GT(errE[k] * errE[k + 1], 0) << "sign change in the restitution error";
-    EXPECT_NEAR(pE, 1.0, 0.25) << "restitution error not first order between dt = t_c/" << Ns[k] << " and /"
-                               << Ns[k + 1];
+    EXPECT_NEAR(pE, 2.0, 0.3) << "restitution error not second order between dt = t_c/" << Ns[k] << " and /"
+                              << Ns[k + 1];
     EXPECT_GT(errT[k] * errT[k + 1], 0) << "sign change in the contact-time error";
-    EXPECT_NEAR(pT, 1.0, 0.25) << "contact-time error not first order";
+    EXPECT_NEAR(pT, 2.0, 0.3) << "contact-time error not second order";
   }
 }
 
-// Proves: the first-order error of e is the quantisation of the dashpot's switch-on and switch-off:
-// when t_c / dt is not a whole number the onset and release fall at different phases of a step and e
-// moves by about one step's dashpot impulse, gamma dt / m_eff (relative), as the onset phase sweeps
-// one step. The spread must not exceed that (a larger one would be a second, unexplained error),
-// and the error averaged over the phases must be within 0.5% at dt ~ t_c / 50.
-TEST(TwoSpheres, RestitutionErrorIsOneStepOfDashpotImpulseAtMost) {
+// Proves: the restitution hardly depends on where in a step the contact begins. With the dashpot
+// switched on and off at whole steps, e moves by about one step's dashpot impulse, gamma dt / m_eff
+// (2% at dt ~ t_c / 50), as the onset phase sweeps one step when t_c / dt is not a whole number (the
+// onset and release then fall at different phases; measured before the window correction: a 2.04%
+// spread). With the correction the spread must stay below a tenth of that impulse (measured 0.09%,
+// ~1/20), and the error averaged over the phases within 0.5% at dt ~ t_c / 50.
+TEST(TwoSpheres, RestitutionHardlyDependsOnTheOnsetPhase) {
   Material mat;
   const Closed c = closedForm(mat.kn, mat.gn, test::sphereMass(0.5));
   const double dt = c.tc / 50.5;
@@ -151,7 +156,7 @@ TEST(TwoSpheres, RestitutionErrorIsOneStepOfDashpotImpulseAtMost) {
   report("phaseSweep.dt=tc/50.5.relErr.e.mean", mean);
   report("phaseSweep.dt=tc/50.5.relErr.tc.mean", meanT);
   report("phaseSweep.gammaDtOverMeff", impulse);
-  EXPECT_LE(hi - lo, 1.25 * impulse);
+  EXPECT_LE(hi - lo, 0.1 * impulse);
   EXPECT_LT(std::abs(mean), 5e-3);
 }
 
