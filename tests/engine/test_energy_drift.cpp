@@ -16,8 +16,9 @@ using test::report;
 // contact force has a kink at zero overlap, so each collision leaves a small energy error that
 // depends on the phase of the onset and release within a step (measured for one head-on collision at
 // the default dt: +-0.77% of the collision's energy, mean +2e-5, i.e. a tiny positive bias of third
-// order in dt). Over ~1e6 collisions that bias shows as a slow rise: measured +3.5% at dtFactor 0.15
-// and +0.96% at 0.10 over the same physical time, a ratio of 3.6 = 1.5^3.2. A real defect (a contact
+// order in dt). Over ~1e6 collisions that bias shows as a slow rise: on the ideal lattice +3.5% at
+// dtFactor 0.15 and +0.96% at 0.10 over the same physical time (3.6 = 1.5^3.2), on the default
+// jittered sample a trend of +3.5% and +0.22%; 0.39% at 0.075 (again 1.33^3.1). A real defect (a contact
 // missed by the neighbour list, a wrong force, unbooked wall work) would not vanish like dt^3, so the
 // test asserts: (1) the trend over the run, from a least-squares fit, shrinks at least like
 // dt^2.5 between dtFactor 0.15 and 0.10, (2) the rise stays below 5% at the default dt and below 1.5%

@@ -93,10 +93,10 @@ INSTANTIATE_TEST_SUITE_P(AllMethods, RelaxationMethod,
                          });
 
 // Proves: the energy books of a relaxation close to O(dt^2): halving dt cuts the imbalance by ~4
-// (asserted 2.5..6), for the dashpot and the FIRE relaxation. At the default dt the imbalance is small
-// against the wall work (relativeImbalance ~0.6%) but comparable to the stored elastic energy
-// (~1.4-1.5 E_el): it is the trapezoid error of the spring work across contact onsets and releases
-// (the contact force has a kink at zero overlap), which the many impacts of a relaxation accumulate.
+// (asserted 2.5..6; measured 4.0 and 3.8), for the dashpot and the FIRE relaxation. At the default dt
+// the imbalance is small against the wall work (relativeImbalance ~0.5%) but as large as the stored
+// elastic energy (~1.0-1.2 E_el): it is the trapezoid error of the spring work across contact onsets and
+// releases (the contact force has a kink at zero overlap), which the many impacts of a relaxation accumulate.
 TEST(RelaxationBooks, ImbalanceIsSecondOrderInDt) {
   for (Relaxation method : {Relaxation::Dashpot, Relaxation::Fire}) {
     double imb[2];
