@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <sstream>
 
 #include "elaston/simulation.h"
 #include "engine_test_support.h"
@@ -27,6 +28,13 @@ using test::report;
     return ::testing::AssertionFailure() << "wrong exception type: " << e.what();
   }
   return ::testing::AssertionFailure() << "no exception for " << name;
+}
+
+// A number as the engine's messages print it (an ostream with the default precision).
+std::string formatted(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
 }
 
 Sample smallSample() {
@@ -127,8 +135,9 @@ TEST(Validation, BadSamplesAndLiveChangesThrow) {
 
 // Proves: a fixed dt far beyond the stability limit (5 sqrt(m / kn), omega dt ~ 7 > 2) ends with
 // RunStatus::BlewUp, a message naming the cause (unstable integration / energy rise) and a fix (a
-// smaller dt), and the simulation rolled back to its last good state: finite, and identical to a state
-// the run really passed through (here the initial one, the only checkpoint before the blow-up).
+// smaller dt, quoting the dt that was set), and the simulation rolled back to its last good state: finite,
+// and identical to a state the run really passed through (here the initial one, the only checkpoint before
+// the blow-up).
 TEST(Validation, TooLargeTimeStepBlowsUpCleanly) {
   SimulationConfig cfg;
   cfg.walls.setHydrostatic(2.0);
@@ -147,6 +156,10 @@ TEST(Validation, TooLargeTimeStepBlowsUpCleanly) {
       r.message.find("unstable") != std::string::npos || r.message.find("energy rose") != std::string::npos ||
       r.message.find("left the box") != std::string::npos || r.message.find("collapsed") != std::string::npos)
       << "the message names no cause: " << r.message;
+  // The message must quote the step the user set (the one to lower), not FIRE's current multiple of it
+  // (FIRE halves dt at every reset, so by the time of the check it may be far below the stable limit).
+  EXPECT_NE(r.message.find(formatted(cfg.integration.dt)), std::string::npos)
+      << "the message does not quote the configured integration.dt = " << formatted(cfg.integration.dt);
   EXPECT_TRUE(test::stateFinite(sim.state()));
   EXPECT_TRUE(test::observablesSane(r.final));
   EXPECT_TRUE(test::observablesSane(sim.observables()));
@@ -172,6 +185,9 @@ TEST(Validation, MidRunBlowUpRollsBackToTheLastCheckpoint) {
   report("midRunBlowUp.rolledBackTo", static_cast<double>(sim.state().step));
   ASSERT_EQ(r.status, RunStatus::BlewUp);
   EXPECT_FALSE(r.message.empty());
+  EXPECT_NE(r.message.find("integration.dt"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find(formatted(cfg.integration.dt)), std::string::npos)
+      << "the message does not quote the configured integration.dt = " << formatted(cfg.integration.dt);
   EXPECT_TRUE(test::stateFinite(sim.state()));
   EXPECT_TRUE(test::observablesSane(sim.observables()));
   EXPECT_EQ(sim.state().step, 1000);
