@@ -2,7 +2,7 @@
 //
 //   bench_engine            full run: N = 1e3, 1e4, 1e5; all relaxation methods at three pressures
 //   bench_engine --smoke    tiny sizes, for CI (checks the benchmark runs; its numbers mean nothing)
-//   bench_engine --sizes 1000,10000 --methods fire,local --pressures 1e-4
+//   bench_engine --sizes 1000,10000 --methods fire,local --pressures 1e-4 --only relaxation
 //
 // Throughput is measured on relaxed packings (the state a long run spends most steps in), frictionless
 // and frictional (mu = 0.5), with one lane on one thread and two lanes on two threads. The LAMMPS
@@ -33,6 +33,7 @@ struct Options {
   int seeds = 3;
   std::int64_t timedSteps = 2000;
   bool smoke = false;
+  bool doThroughput = true, doRelaxation = true;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -88,7 +89,9 @@ void throughput(const Options& opt) {
     for (int friction = 0; friction < 2; ++friction) {
       Sample sample = letterSample(n, 1);
       SimulationConfig c = letterConfig(1e-4);
-      c.tolerances.maxSteps = opt.smoke ? 2000 : 400000;
+      // A packing near rest is what long runs spend their steps in; it need not be fully converged.
+      c.tolerances.unbalancedForce = c.tolerances.kineticRatio = c.tolerances.wallStress = 1e-2;
+      c.tolerances.maxSteps = opt.smoke ? 2000 : 30000;
       // Relax frictionless first; the frictional case starts from that packing with mu = 0.5.
       Simulation relaxer(sample, c, 1);
       relaxer.relax();
@@ -173,6 +176,7 @@ void relaxation(const Options& opt) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress shows line by line through a pipe
   Options opt;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -198,11 +202,19 @@ int main(int argc, char** argv) {
     } else if (a == "--pressures") {
       opt.pressures.clear();
       for (auto& s : split(next())) opt.pressures.push_back(std::atof(s.c_str()));
+    } else if (a == "--only") {
+      const std::string what = next();
+      opt.doThroughput = what == "throughput";
+      opt.doRelaxation = what == "relaxation";
+      if (!opt.doThroughput && !opt.doRelaxation) {
+        std::fprintf(stderr, "--only takes throughput or relaxation, not '%s'\n", what.c_str());
+        return 2;
+      }
     } else if (a == "--seeds") {
       opt.seeds = std::atoi(next().c_str());
     } else if (a == "--help") {
       std::printf("usage: bench_engine [--smoke] [--sizes N,..] [--methods fire,local,viscous,dashpot]"
-                  " [--pressures pR/Kn,..] [--seeds K]\n");
+                  " [--pressures pR/Kn,..] [--seeds K] [--only throughput|relaxation]\n");
       return 0;
     } else {
       std::fprintf(stderr, "unknown option %s (see --help)\n", a.c_str());
@@ -210,8 +222,8 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    throughput(opt);
-    relaxation(opt);
+    if (opt.doThroughput) throughput(opt);
+    if (opt.doRelaxation) relaxation(opt);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;
