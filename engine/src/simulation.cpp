@@ -106,7 +106,6 @@ Simulation::Simulation(const Sample& sample, const SimulationConfig& config, std
   s_.v.assign(N, Vec3{});
   s_.f.assign(N, Vec3{});
   if (config.integration.exactEnergyBooks || config.material.mu > 0) s_.fd.assign(N, Vec3{});
-  double massSum = 0, minMass = INFINITY;
   for (std::size_t k = 0; k < N; ++k) {
     const auto i = static_cast<std::size_t>(perm[k]);
     s_.id[k] = static_cast<std::int64_t>(i);
@@ -114,8 +113,6 @@ Simulation::Simulation(const Sample& sample, const SimulationConfig& config, std
     s_.radius[k] = sample.radii[i];
     const double m = config.material.density * 4.0 / 3.0 * M_PI * std::pow(sample.radii[i], 3);
     s_.invMass[k] = 1.0 / m;
-    massSum += m;
-    minMass = std::min(minMass, m);
   }
   if (frictional()) {
     s_.invInertia.resize(N);
@@ -125,12 +122,8 @@ Simulation::Simulation(const Sample& sample, const SimulationConfig& config, std
     s_.torque.assign(N, Vec3{});
     s_.ft.assign(N, Vec3{});
   }
-  impl_->meanMass = massSum / static_cast<double>(N);
-  impl_->minMass = minMass;
-  double meanR = 0;
-  for (double r : s_.radius) meanR += r;
-  meanR /= static_cast<double>(N);
-  impl_->skinAbs = config.integration.skin * 2 * meanR;
+  deriveFromState_();
+  const double meanR = meanRadius_();
 
   // Walls at the sample's box; masses from a monolayer of mean spheres on each initial face.
   const Box& b = sample.box;
@@ -584,7 +577,7 @@ std::optional<std::string> Simulation::checkHealth(const Observables& o) const {
     if (!std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z)) {
       std::ostringstream os;
       os << "sphere " << s_.id[i] << " has a non-finite position or velocity at step " << s_.step
-         << " (time step " << s_.dt << "): the integration is unstable; lower integration.dtFactor"
+         << " (time step " << s_.dt0 << "): the integration is unstable; lower integration.dtFactor"
          << " (now " << s_.config.integration.dtFactor << ") or set a smaller integration.dt";
       return os.str();
     }
@@ -614,7 +607,7 @@ std::optional<std::string> Simulation::checkHealth(const Observables& o) const {
           os << ": the pressure is too high for the stiffness (p R / kn = " << pr
              << "); lower the pressure or raise kn";
         else
-          os << " (p R / kn = " << pr << " is moderate, so the integration is unstable): the time step " << s_.dt
+          os << " (p R / kn = " << pr << " is moderate, so the integration is unstable): the time step " << s_.dt0
              << " is too large; lower integration.dtFactor or set a smaller integration.dt";
         return os.str();
       }
@@ -628,7 +621,7 @@ std::optional<std::string> Simulation::checkHealth(const Observables& o) const {
   if (excess > 0.1 * scale && excess > 1e-12) {
     std::ostringstream os;
     os << "the energy rose by " << excess << " above the work done (" << e.input() << ") at step " << s_.step
-       << ": the time step " << s_.dt << " is too large for kn = " << impl_->cp.kn
+       << ": the time step " << s_.dt0 << " is too large for kn = " << impl_->cp.kn
        << "; lower integration.dtFactor or set a smaller integration.dt";
     return os.str();
   }
@@ -643,6 +636,18 @@ bool Simulation::atEquilibrium(const Observables& o, const Tolerances& t) const 
   if (o.kineticRatio > t.kineticRatio) return false;
   if (s_.config.walls.mode == WallMode::StressControlled && o.wallStressError > t.wallStress) return false;
   return true;
+}
+
+// Mass and length scales derived from the sphere arrays, the same whether built or restored.
+void Simulation::deriveFromState_() {
+  double massSum = 0, minMass = INFINITY;
+  for (double im : s_.invMass) {
+    massSum += 1.0 / im;
+    minMass = std::min(minMass, 1.0 / im);
+  }
+  impl_->meanMass = massSum / static_cast<double>(s_.invMass.size());
+  impl_->minMass = minMass;
+  impl_->skinAbs = s_.config.integration.skin * 2 * meanRadius_();
 }
 
 double Simulation::meanRadius_() const {
@@ -1049,16 +1054,7 @@ void Simulation::restoreState(const State& state) {
     throw InvalidParameter("restoreState: inconsistent state arrays");
   state.config.validate();
   s_ = state;
-  double massSum = 0, minMass = INFINITY;
-  for (double im : s_.invMass) {
-    massSum += 1.0 / im;
-    minMass = std::min(minMass, 1.0 / im);
-  }
-  impl_->meanMass = massSum / static_cast<double>(s_.x.size());
-  impl_->minMass = minMass;
-  double meanR = 0;
-  for (double r : s_.radius) meanR += r;
-  impl_->skinAbs = s_.config.integration.skin * 2 * meanR / static_cast<double>(s_.x.size());
+  deriveFromState_();
   const double dt = s_.dt, dt0 = s_.dt0;
   restoreDerived_();
   s_.dt = dt;

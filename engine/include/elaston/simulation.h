@@ -107,6 +107,7 @@ class Simulation {
   double elasticEnergy_() const;
   RunResult relaxTo_(const Tolerances& tol, const std::function<bool(const Observables&)>& progress);
   double meanRadius_() const;
+  void deriveFromState_();
   double automaticStep_() const;
   template <class F>
   void lanes_(F&& task);
