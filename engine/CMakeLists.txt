@@ -4,7 +4,9 @@ add_library(elaston_engine STATIC
   src/sample.cpp
   src/neighbors.cpp
   src/forces.cpp
-  src/simulation.cpp)
+  src/simulation.cpp
+  src/run.cpp
+  src/observables.cpp)
 add_library(elaston::engine ALIAS elaston_engine)
 target_include_directories(elaston_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(elaston_engine PUBLIC Eigen3::Eigen PRIVATE elaston_warnings elaston_fastmath)

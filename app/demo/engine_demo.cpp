@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
       threads = std::atoi(argv[++i]);
     else if (a == "--method" && i + 1 < argc) {
       std::string m = argv[++i];
-      method = m == "dashpot" ? Relaxation::Dashpot
+      method = m == "dashpot"   ? Relaxation::Dashpot
                : m == "viscous" ? Relaxation::Viscous
                : m == "local"   ? Relaxation::Local
                                 : Relaxation::Fire;
@@ -30,7 +30,9 @@ int main(int argc, char** argv) {
     else if (a == "--ramp" && i + 1 < argc)
       ramp = std::atof(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: elaston_demo [--pressure P] [--threads N] [--method dashpot|viscous|local|fire] [--dtfactor F] [--ramp T]\n");
+      std::fprintf(stderr,
+                   "usage: elaston_demo [--pressure P] [--threads N] [--method dashpot|viscous|local|fire] "
+                   "[--dtfactor F] [--ramp T]\n");
       return 2;
     }
   }
@@ -61,15 +63,17 @@ int main(int argc, char** argv) {
     std::printf("unbalanced force %.2e, E_kin/E_el %.2e, wall stress error %.2e\n", o.unbalancedForce,
                 o.kineticRatio, o.wallStressError);
     std::printf("Love-Weber mean stress %.5g (applied %.5g)\n", o.meanStress, o.appliedStress[0]);
-    std::printf("volume %.4f, packing fraction %.4f, contacts %lld (+%lld with walls), z = %.3f, rattlers %lld,"
-                " z(non-rattlers) = %.3f\n",
-                o.volume, o.packingFraction, static_cast<long long>(o.contacts),
-                static_cast<long long>(o.wallContacts), o.coordination, static_cast<long long>(o.rattlers),
-                o.coordinationNonRattler);
+    std::printf(
+        "volume %.4f, packing fraction %.4f, contacts %lld (+%lld with walls), z = %.3f, rattlers %lld,"
+        " z(non-rattlers) = %.3f\n",
+        o.volume, o.packingFraction, static_cast<long long>(o.contacts),
+        static_cast<long long>(o.wallContacts), o.coordination, static_cast<long long>(o.rattlers),
+        o.coordinationNonRattler);
     std::printf("energy: elastic %.6g, kinetic %.3g, wall work %.6g, dissipated %.6g (imbalance %.2e)\n",
                 o.energy.elastic(), o.energy.kinetic(), o.energy.wallWork, o.energy.dissipated(),
                 o.energy.relativeImbalance());
-    const double mean = o.contacts + o.wallContacts ? o.energy.elastic() / double(o.contacts + o.wallContacts) : 0;
+    const double mean =
+        o.contacts + o.wallContacts ? o.energy.elastic() / double(o.contacts + o.wallContacts) : 0;
     std::printf("mean elaston energy %.6g\n", mean);
     return r.status == RunStatus::Converged ? 0 : 1;
   } catch (const std::exception& e) {

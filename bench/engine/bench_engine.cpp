@@ -28,7 +28,8 @@ constexpr double kLammpsUsPerParticleStep = 0.18;
 
 struct Options {
   std::vector<double> sizes{1e3, 1e4, 1e5};
-  std::vector<Relaxation> methods{Relaxation::Fire, Relaxation::Local, Relaxation::Viscous, Relaxation::Dashpot};
+  std::vector<Relaxation> methods{Relaxation::Fire, Relaxation::Local, Relaxation::Viscous,
+                                  Relaxation::Dashpot};
   std::vector<double> pressures{1e-5, 1e-4, 1e-3};  // p R / Kn
   int seeds = 3;
   std::int64_t timedSteps = 2000;
@@ -53,7 +54,9 @@ Relaxation parseMethod(const std::string& m) {
 }
 
 // A cube edge (diameters) whose thinned HCP lattice (keep 0.8) holds about n spheres.
-double edgeFor(double n) { return std::round(std::cbrt(n / (0.8 * 1.32))); }
+double edgeFor(double n) {
+  return std::round(std::cbrt(n / (0.8 * 1.32)));
+}
 
 Sample letterSample(double n, std::uint64_t seed) {
   SampleSpec spec;
@@ -81,7 +84,8 @@ double timeSteps(Simulation& sim, std::int64_t steps) {
 }
 
 void throughput(const Options& opt) {
-  std::printf("\n== Throughput on relaxed packings (p R / Kn = 1e-4), ns per particle-step (lower is better)\n");
+  std::printf(
+      "\n== Throughput on relaxed packings (p R / Kn = 1e-4), ns per particle-step (lower is better)\n");
   std::printf("%8s %-12s %9s %9s %9s %9s %8s %8s\n", "N", "contacts", "1 thread", "2 threads", "speedup",
               "no books", "vsLAMMPS", "pairs/N");
   ThreadPool pool(2);
@@ -106,7 +110,8 @@ void throughput(const Options& opt) {
         Simulation sim(relaxed, c, 1);
         sim.advance(200);
         ns1 = timeSteps(sim, opt.timedSteps);
-        pairsPerSphere = static_cast<double>(sim.state().list.pi.size()) / static_cast<double>(sim.sphereCount());
+        pairsPerSphere =
+            static_cast<double>(sim.state().list.pi.size()) / static_cast<double>(sim.sphereCount());
       }
       {
         SimulationConfig c2 = c;
@@ -128,14 +133,18 @@ void throughput(const Options& opt) {
                   kLammpsUsPerParticleStep * 1e3 / (friction ? ns1 : nsNoBooks), pairsPerSphere);
     }
   }
-  std::printf("(vsLAMMPS: LAMMPS gran/hooke's %.2f us per particle-step at N = 1e3 over ours; frictionless rows use"
-              " the build without energy books, which LAMMPS does not keep either)\n",
-              kLammpsUsPerParticleStep);
+  std::printf(
+      "(vsLAMMPS: LAMMPS gran/hooke's %.2f us per particle-step at N = 1e3 over ours; frictionless rows use"
+      " the build without energy books, which LAMMPS does not keep either)\n",
+      kLammpsUsPerParticleStep);
 }
 
 void relaxation(const Options& opt) {
-  std::printf("\n== Time to static equilibrium, N ~ 1000 (unbalanced < 1e-3, E_kin/E_el < 1e-4, walls within 1%%)\n");
-  std::printf("   error columns: how far the final state is from the same run continued to 100x tighter tolerances\n");
+  std::printf(
+      "\n== Time to static equilibrium, N ~ 1000 (unbalanced < 1e-3, E_kin/E_el < 1e-4, walls within 1%%)\n");
+  std::printf(
+      "   error columns: how far the final state is from the same run continued to 100x tighter "
+      "tolerances\n");
   std::printf("%-8s %8s %4s %9s %8s %9s %9s %9s %9s %9s\n", "method", "pR/Kn", "seed", "steps", "seconds",
               "unbal", "wallErr", "dPhi", "dMeanE", "status");
   for (Relaxation m : opt.methods)
@@ -150,7 +159,8 @@ void relaxation(const Options& opt) {
         Simulation sim(sample, c, static_cast<std::uint64_t>(seed));
         RunResult r = sim.relax();
         const Observables o = r.final;
-        const double meanE = o.energy.elastic() / static_cast<double>(std::max<std::int64_t>(1, o.contacts + o.wallContacts));
+        const double meanE =
+            o.energy.elastic() / static_cast<double>(std::max<std::int64_t>(1, o.contacts + o.wallContacts));
         // Continue to tight tolerances to measure the convergence error the stopping rule leaves.
         State st = sim.saveState();
         st.config.tolerances.unbalancedForce *= 0.01;
@@ -159,7 +169,8 @@ void relaxation(const Options& opt) {
         sim.restoreState(st);
         RunResult tight = sim.relax();
         const Observables& t = tight.final;
-        const double meanEt = t.energy.elastic() / static_cast<double>(std::max<std::int64_t>(1, t.contacts + t.wallContacts));
+        const double meanEt =
+            t.energy.elastic() / static_cast<double>(std::max<std::int64_t>(1, t.contacts + t.wallContacts));
         std::printf("%-8s %8.0e %4d %9lld %8.3f %9.2e %9.2e %9.2e %9.2e %9s\n", relaxationName(m), pr, seed,
                     static_cast<long long>(r.steps), r.wallSeconds, o.unbalancedForce, o.wallStressError,
                     std::abs(o.packingFraction - t.packingFraction) / t.packingFraction,
@@ -213,8 +224,9 @@ int main(int argc, char** argv) {
     } else if (a == "--seeds") {
       opt.seeds = std::atoi(next().c_str());
     } else if (a == "--help") {
-      std::printf("usage: bench_engine [--smoke] [--sizes N,..] [--methods fire,local,viscous,dashpot]"
-                  " [--pressures pR/Kn,..] [--seeds K] [--only throughput|relaxation]\n");
+      std::printf(
+          "usage: bench_engine [--smoke] [--sizes N,..] [--methods fire,local,viscous,dashpot]"
+          " [--pressures pR/Kn,..] [--seeds K] [--only throughput|relaxation]\n");
       return 0;
     } else {
       std::fprintf(stderr, "unknown option %s (see --help)\n", a.c_str());

@@ -8,8 +8,8 @@ namespace elaston::detail {
 namespace {
 
 template <bool Book>
-void frictionlessKernel(const State& s, std::int32_t b, std::int32_t e, Vec3* __restrict F, Vec3* __restrict FD,
-                        const ContactParams& p) {
+void frictionlessKernel(const State& s, std::int32_t b, std::int32_t e, Vec3* __restrict F,
+                        Vec3* __restrict FD, const ContactParams& p) {
   const std::int32_t* __restrict pi = s.list.pi.data();
   const std::int32_t* __restrict pj = s.list.pj.data();
   const Vec3* __restrict x = s.x.data();
@@ -74,8 +74,9 @@ void pairForcesFrictional(State& s, std::int32_t b, std::int32_t e, Vec3* F, Vec
     // The spring advances with the half-step velocity (the displacement over the step); the dashpots
     // see the predicted full-step translational velocity.
     const Vec3 vrel = s.v[i] - s.v[j] - cross(s.omega[i] * s.radius[i] + s.omega[j] * s.radius[j], n);
-    const Vec3 vd = p.dashV ? p.dashV[i] - p.dashV[j] - cross(s.omega[i] * s.radius[i] + s.omega[j] * s.radius[j], n)
-                            : vrel;
+    const Vec3 vd =
+        p.dashV ? p.dashV[i] - p.dashV[j] - cross(s.omega[i] * s.radius[i] + s.omega[j] * s.radius[j], n)
+                : vrel;
     const double vn = dot(vrel, n);
     const Vec3 vt = vrel - n * vn;
     const double vnd = dot(vd, n);

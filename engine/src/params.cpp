@@ -16,10 +16,14 @@ const char* wallName(int wall) {
 
 const char* relaxationName(Relaxation r) {
   switch (r) {
-    case Relaxation::Dashpot: return "dashpot";
-    case Relaxation::Viscous: return "viscous";
-    case Relaxation::Local: return "local";
-    case Relaxation::Fire: return "fire";
+    case Relaxation::Dashpot:
+      return "dashpot";
+    case Relaxation::Viscous:
+      return "viscous";
+    case Relaxation::Local:
+      return "local";
+    case Relaxation::Fire:
+      return "fire";
   }
   return "?";
 }

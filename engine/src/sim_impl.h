@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <vector>
 
 #include "elaston/simulation.h"
@@ -10,12 +11,18 @@
 namespace elaston {
 
 namespace detail {
+using Clock = std::chrono::steady_clock;
+inline double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
 // Energy taken during a half kick by each mechanism: for a kick v' = v + h G / m the kinetic energy
 // changes by exactly h G . (v + v') / 2, so each share of G is booked with that same average velocity.
 struct KickBooks {
   double dashpot = 0, friction = 0, viscous = 0, local = 0, gravity = 0;
   void add(const KickBooks& o) {
-    dashpot += o.dashpot, friction += o.friction, viscous += o.viscous, local += o.local, gravity += o.gravity;
+    dashpot += o.dashpot, friction += o.friction, viscous += o.viscous, local += o.local,
+        gravity += o.gravity;
   }
 };
 
@@ -36,12 +43,12 @@ struct Simulation::Impl {
     std::vector<Vec3> f, t, fd, ft;
   };
   std::vector<LaneBuffers> lane;
-  std::vector<std::int32_t> pairBegin;           // size lanes + 1
-  std::vector<std::int32_t> laneMin;             // smallest sphere index a lane writes
-  std::vector<std::int32_t> chunkBegin;          // sphere chunks for the per-sphere passes
+  std::vector<std::int32_t> pairBegin;   // size lanes + 1
+  std::vector<std::int32_t> laneMin;     // smallest sphere index a lane writes
+  std::vector<std::int32_t> chunkBegin;  // sphere chunks for the per-sphere passes
   // Derived contact parameters (functions of the configuration and the radii).
   detail::ContactParams cp;
-  std::vector<Vec3> vp;               // predicted full-step velocities for the dashpots (per step)
+  std::vector<Vec3> vp;  // predicted full-step velocities for the dashpots (per step)
   std::array<double, 6> wallVp{};
   double meanMass = 0, minMass = 0, viscousC = 0, skinAbs = 0;
 };

@@ -14,19 +14,22 @@
 namespace elaston {
 
 using detail::ChunkSums;
+using detail::Clock;
 using detail::KickBooks;
-using Clock = std::chrono::steady_clock;
-static double seconds(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double>(b - a).count();
-}
+using detail::seconds;
 
 const char* runStatusName(RunStatus s) {
   switch (s) {
-    case RunStatus::Running: return "running";
-    case RunStatus::Converged: return "converged";
-    case RunStatus::StepLimit: return "step limit";
-    case RunStatus::BlewUp: return "blew up";
-    case RunStatus::Cancelled: return "cancelled";
+    case RunStatus::Running:
+      return "running";
+    case RunStatus::Converged:
+      return "converged";
+    case RunStatus::StepLimit:
+      return "step limit";
+    case RunStatus::BlewUp:
+      return "blew up";
+    case RunStatus::Cancelled:
+      return "cancelled";
   }
   return "?";
 }
@@ -43,10 +46,13 @@ namespace {
 // Damping of one degree of freedom (force f, velocity v, mass m) by the relaxation method.
 inline double dampingForce(Relaxation r, double f, double v, double m, double c, double lambda) {
   switch (r) {
-    case Relaxation::Viscous: return -c * m * v;
+    case Relaxation::Viscous:
+      return -c * m * v;
     // Cundall: a_i *= 1 - lambda sign(F_i v_i), i.e. a force -lambda |F_i| sign(v_i) that always dissipates.
-    case Relaxation::Local: return -lambda * std::abs(f) * (v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0));
-    default: return 0.0;
+    case Relaxation::Local:
+      return -lambda * std::abs(f) * (v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0));
+    default:
+      return 0.0;
   }
 }
 
@@ -69,7 +75,9 @@ double Simulation::automaticTimeStep(const SimulationConfig& c, double minMass, 
   return c.integration.dtFactor * std::sqrt(minMass / k) * (std::sqrt(1 + zeta * zeta) - zeta);
 }
 
-double Simulation::automaticStep_() const { return automaticTimeStep(s_.config, impl_->minMass, impl_->cp.gn); }
+double Simulation::automaticStep_() const {
+  return automaticTimeStep(s_.config, impl_->minMass, impl_->cp.gn);
+}
 
 Simulation::Simulation(const Sample& sample, const SimulationConfig& config, std::uint64_t sampleSeed)
     : impl_(std::make_unique<Impl>()) {
@@ -157,7 +165,9 @@ Simulation::Simulation(const Sample& sample, const SimulationConfig& config, std
 
 Simulation::~Simulation() = default;
 
-void Simulation::setExecutor(Executor* executor) { exec_ = executor; }
+void Simulation::setExecutor(Executor* executor) {
+  exec_ = executor;
+}
 
 // Derived quantities: contact parameters, time step, viscous coefficient.
 void Simulation::restoreDerived_() {
@@ -178,7 +188,6 @@ void Simulation::restoreDerived_() {
   s_.dt0 = s_.config.integration.dt > 0 ? s_.config.integration.dt : automaticStep_();
   impl_->viscousC = 2 * s_.config.relaxation.viscousZeta * std::sqrt(cp.kn / impl_->meanMass);
 }
-
 
 void Simulation::partition_() {
   Impl& I = *impl_;
@@ -333,9 +342,11 @@ void Simulation::wallHalfKick_(double h, KickBooks& kb) {
     double& V = s_.walls.velocity[w];
     const double M = s_.walls.mass[w], V0 = V;
     const double Fw = s_.walls.force[w] + s_.wallLoadPrev[w];
-    const double cw = s_.config.walls.damping + s_.config.walls.dampingRatio * 2 * std::sqrt(M * impl_->cp.kw);
+    const double cw =
+        s_.config.walls.damping + s_.config.walls.dampingRatio * 2 * std::sqrt(M * impl_->cp.kw);
     const double own = -cw * V0;
-    const double fd = damped ? dampingForce(method, Fw, V0, M, impl_->viscousC, s_.config.relaxation.localLambda) : 0;
+    const double fd =
+        damped ? dampingForce(method, Fw, V0, M, impl_->viscousC, s_.config.relaxation.localLambda) : 0;
     V += h * (Fw + own + fd) / M;
     const double avg = 0.5 * (V0 + V);
     s_.ledger.wallDamping -= h * own * avg;
@@ -380,8 +391,8 @@ void Simulation::stepOnce() {
       Vec3& xi = s_.x[i];
       const double im = s_.invMass[i];
       const Vec3 weight = g * (1.0 / im);
-      halfKick(vi, s_.f[i], books ? &s_.fd[i] : nullptr, fric ? &s_.ft[i] : nullptr, gravity ? &weight : nullptr,
-               im, h, method, c, lambda, cs.books);
+      halfKick(vi, s_.f[i], books ? &s_.fd[i] : nullptr, fric ? &s_.ft[i] : nullptr,
+               gravity ? &weight : nullptr, im, h, method, c, lambda, cs.books);
       vp[i] = vi + s_.f[i] * (h * im);
       xi.x += dt * vi.x;
       xi.y += dt * vi.y;
@@ -456,8 +467,8 @@ void Simulation::stepOnce() {
       Vec3& vi = s_.v[i];
       const double im = s_.invMass[i];
       const Vec3 weight = g * (1.0 / im);
-      halfKick(vi, s_.f[i], books ? &s_.fd[i] : nullptr, fric ? &s_.ft[i] : nullptr, gravity ? &weight : nullptr,
-               im, h, method, c, lambda, cs.books);
+      halfKick(vi, s_.f[i], books ? &s_.fd[i] : nullptr, fric ? &s_.ft[i] : nullptr,
+               gravity ? &weight : nullptr, im, h, method, c, lambda, cs.books);
       if (fire) {
         P += dot(s_.f[i], vi);
         f2 += norm2(s_.f[i]);
@@ -563,490 +574,6 @@ void Simulation::fireUpdate_(double power, double f2, double v2, double t2s, dou
     ++fs.resets;
   }
   s_.ledger.fire += keBefore - after;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Runs, checks and health.
-
-std::optional<std::string> Simulation::checkHealth(const Observables& o) const {
-  const auto N = s_.x.size();
-  const bool walls = s_.config.walls.mode != WallMode::None;
-  for (std::size_t i = 0; i < N; ++i) {
-    const Vec3& x = s_.x[i];
-    const Vec3& v = s_.v[i];
-    if (!std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z)) {
-      std::ostringstream os;
-      os << "sphere " << s_.id[i] << " has a non-finite position or velocity at step " << s_.step
-         << " (time step " << s_.dt0 << "): the integration is unstable; lower integration.dtFactor"
-         << " (now " << s_.config.integration.dtFactor << ") or set a smaller integration.dt";
-      return os.str();
-    }
-    if (walls) {
-      for (int w = 0; w < 6; ++w) {
-        const int a = wallAxis(w);
-        const double out = wallIsHigh(w) ? x[a] - s_.walls.position[w] : s_.walls.position[w] - x[a];
-        if (out > s_.radius[i]) {
-          std::ostringstream os;
-          os << "sphere " << s_.id[i] << " left the box through wall " << wallName(w) << " at step " << s_.step
-             << ": the walls are too soft or the pressure too high for the time step; lower"
-             << " integration.dtFactor, raise material.wallKn or lower the pressure";
-          return os.str();
-        }
-      }
-    }
-  }
-  if (walls) {
-    for (int a = 0; a < 3; ++a) {
-      const double L = s_.walls.position[2 * a + 1] - s_.walls.position[2 * a];
-      if (!std::isfinite(L) || L <= 0) {
-        std::ostringstream os;
-        const double pr = std::max({currentAppliedStress(0, s_.time), currentAppliedStress(1, s_.time),
-                                    currentAppliedStress(2, s_.time)}) * meanRadius_() / impl_->cp.kn;
-        os << "the box collapsed along axis " << "xyz"[a] << " at step " << s_.step;
-        if (pr > 0.05)
-          os << ": the pressure is too high for the stiffness (p R / kn = " << pr
-             << "); lower the pressure or raise kn";
-        else
-          os << " (p R / kn = " << pr << " is moderate, so the integration is unstable): the time step " << s_.dt0
-             << " is too large; lower integration.dtFactor or set a smaller integration.dt";
-        return os.str();
-      }
-    }
-  }
-  // Energy cannot rise above what was put in (to the integration error). A blow-up shows as an
-  // excess that grows without bound; 10% is far outside the O(dt^2) books of a healthy run.
-  const EnergyLedger& e = o.energy;
-  const double excess = e.kinetic() + e.elastic() + e.dissipated() - e.input();
-  const double scale = std::max(std::abs(e.input()), 1e-300);
-  if (excess > 0.1 * scale && excess > 1e-12) {
-    std::ostringstream os;
-    os << "the energy rose by " << excess << " above the work done (" << e.input() << ") at step " << s_.step
-       << ": the time step " << s_.dt0 << " is too large for kn = " << impl_->cp.kn
-       << "; lower integration.dtFactor or set a smaller integration.dt";
-    return os.str();
-  }
-  return std::nullopt;
-}
-
-bool Simulation::atEquilibrium(const Observables& o) const { return atEquilibrium(o, s_.config.tolerances); }
-
-bool Simulation::atEquilibrium(const Observables& o, const Tolerances& t) const {
-  if (!o.rampDone) return false;
-  if (o.unbalancedForce > t.unbalancedForce) return false;
-  if (o.kineticRatio > t.kineticRatio) return false;
-  if (s_.config.walls.mode == WallMode::StressControlled && o.wallStressError > t.wallStress) return false;
-  return true;
-}
-
-// Mass and length scales derived from the sphere arrays, the same whether built or restored.
-void Simulation::deriveFromState_() {
-  double massSum = 0, minMass = INFINITY;
-  for (double im : s_.invMass) {
-    massSum += 1.0 / im;
-    minMass = std::min(minMass, 1.0 / im);
-  }
-  impl_->meanMass = massSum / static_cast<double>(s_.invMass.size());
-  impl_->minMass = minMass;
-  impl_->skinAbs = s_.config.integration.skin * 2 * meanRadius_();
-}
-
-double Simulation::meanRadius_() const {
-  double r = 0;
-  for (double x : s_.radius) r += x;
-  return r / static_cast<double>(s_.radius.size());
-}
-
-RunResult Simulation::advance(std::int64_t n) {
-  RunResult r;
-  const auto start = Clock::now();
-  const int every = s_.config.tolerances.checkInterval;
-  for (std::int64_t k = 0; k < n; ++k) {
-    stepOnce();
-    ++r.steps;
-    if (s_.step % every == 0 || k + 1 == n) {
-      const auto tc = Clock::now();
-      const Observables o = observables();
-      auto bad = checkHealth(o);
-      profile_.checks += seconds(tc, Clock::now());
-      if (bad) {
-        s_ = checkpoint_;  // keep the last good state
-        restoreDerived_();
-        partition_();
-        r.status = RunStatus::BlewUp;
-        r.message = *bad;
-        r.final = observables();
-        r.wallSeconds = seconds(start, Clock::now());
-        return r;
-      }
-      if (s_.step % s_.config.integration.checkpointInterval < every) checkpoint_ = s_;
-    }
-  }
-  r.status = RunStatus::Running;
-  r.final = observables();
-  r.wallSeconds = seconds(start, Clock::now());
-  return r;
-}
-
-RunResult Simulation::relaxTo_(const Tolerances& tol, const std::function<bool(const Observables&)>& progress) {
-  RunResult r;
-  const auto start = Clock::now();
-  const int every = s_.config.tolerances.checkInterval;
-  const std::int64_t maxSteps = s_.config.tolerances.maxSteps;
-  while (true) {
-    const std::int64_t chunk = std::min<std::int64_t>(every, maxSteps - s_.step);
-    if (chunk <= 0) {
-      r.status = RunStatus::StepLimit;
-      r.final = observables();
-      r.message = "not converged: the step limit tolerances.maxSteps = " + std::to_string(maxSteps) +
-                  " was reached before static equilibrium";
-      break;
-    }
-    RunResult a = advance(chunk);
-    r.steps += a.steps;
-    if (a.status == RunStatus::BlewUp) {
-      r.status = RunStatus::BlewUp;
-      r.message = a.message;
-      r.final = a.final;
-      break;
-    }
-    if (atEquilibrium(a.final, tol)) {
-      r.status = RunStatus::Converged;
-      r.final = a.final;
-      break;
-    }
-    if (progress && !progress(a.final)) {
-      r.status = RunStatus::Cancelled;
-      r.final = a.final;
-      break;
-    }
-  }
-  r.wallSeconds = seconds(start, Clock::now());
-  return r;
-}
-
-RunResult Simulation::relax(const std::function<bool(const Observables&)>& progress) {
-  const RelaxationParams& rp = s_.config.relaxation;
-  const auto target = s_.config.walls.stress;
-  const double level = std::max({target[0], target[1], target[2]}) * meanRadius_() / impl_->cp.kn;
-  if (rp.preloadLevel <= 0 || s_.preloadDone || s_.config.walls.mode != WallMode::StressControlled ||
-      level <= 0 || level >= rp.preloadLevel)
-    return relaxTo_(s_.config.tolerances, progress);
-
-  // Preloading: assemble at preloadLevel, then unload geometrically to the target.
-  RunResult total;
-  const int S = rp.preloadStages;
-  const double ratio = rp.preloadLevel / level;
-  Tolerances loose = s_.config.tolerances;
-  loose.unbalancedForce = std::max(loose.unbalancedForce, rp.preloadTolerance);
-  loose.kineticRatio = std::max(loose.kineticRatio, rp.preloadTolerance);
-  loose.wallStress = std::max(loose.wallStress, rp.preloadTolerance);
-  for (int k = 0; k <= S; ++k) {
-    const double f = std::pow(ratio, static_cast<double>(S - k) / S);
-    setTargetStress(k == S ? target : std::array<double, 3>{target[0] * f, target[1] * f, target[2] * f});
-    if (k == S) s_.preloadDone = true;
-    RunResult r = relaxTo_(k == S ? s_.config.tolerances : loose, progress);
-    total.steps += r.steps;
-    total.wallSeconds += r.wallSeconds;
-    total.status = r.status;
-    total.message = r.message;
-    total.final = r.final;
-    if (r.status != RunStatus::Converged) {
-      if (k < S && r.status == RunStatus::StepLimit) continue;  // hand over anyway; the final stage decides
-      break;
-    }
-  }
-  return total;
-}
-
-void Simulation::setTargetStress(const std::array<double, 3>& sigma) {
-  static const char* names[3] = {"walls.stress[x]", "walls.stress[y]", "walls.stress[z]"};
-  for (int a = 0; a < 3; ++a) detail::requireNonNegative(names[a], sigma[a]);
-  for (int a = 0; a < 3; ++a) s_.walls.rampFrom[a] = currentAppliedStress(a, s_.time);
-  s_.walls.rampStart = s_.time;
-  s_.config.walls.stress = sigma;
-  // The load changes only through the ramp, so the trapezoid rule for the wall work stays exact.
-  for (int w = 0; w < 6; ++w) s_.wallLoadPrev[w] = wallLoad_(w, s_.time);
-}
-
-void Simulation::setKn(double kn) {
-  detail::requirePositive("material.kn", kn);
-  const double before = elasticEnergy_();
-  const double ratio = kn / s_.config.material.kn;
-  s_.config.material.kn = kn;
-  if (s_.config.material.wallKn > 0) s_.config.material.wallKn *= ratio;
-  const double dtRatio = s_.dt / s_.dt0;
-  restoreDerived_();
-  // The automatic step follows Kn at once; FIRE keeps its current multiple of the base step.
-  s_.dt = std::min(s_.dt0 * dtRatio, s_.config.relaxation.fireDtMaxFactor * s_.dt0);
-  if (s_.config.relaxation.method != Relaxation::Fire) s_.dt = s_.dt0;
-  computeForces_(false);
-  s_.ledger.injected += elasticEnergy_() - before;
-}
-
-void Simulation::setVelocities(const std::vector<Vec3>& bySampleId) {
-  if (bySampleId.size() != s_.v.size())
-    throw InvalidParameter("setVelocities: " + std::to_string(bySampleId.size()) + " velocities for " +
-                           std::to_string(s_.v.size()) + " spheres; accepted: one per sphere");
-  double before = 0, after = 0;
-  for (std::size_t i = 0; i < s_.v.size(); ++i) {
-    const Vec3& nv = bySampleId[s_.id[i]];
-    if (!std::isfinite(nv.x + nv.y + nv.z))
-      throw InvalidParameter("setVelocities: the velocity of sphere " + std::to_string(s_.id[i]) + " is not finite");
-    before += 0.5 * norm2(s_.v[i]) / s_.invMass[i];
-    s_.v[i] = nv;
-    after += 0.5 * norm2(nv) / s_.invMass[i];
-  }
-  s_.ledger.injected += after - before;
-  computeForces_(false);  // dashpot forces follow the new velocities
-}
-
-// ---------------------------------------------------------------------------------------------
-// Observables.
-
-double Simulation::elasticEnergy_() const {
-  const auto& cp = impl_->cp;
-  double e = 0;
-  const auto& L = s_.list;
-  for (std::size_t k = 0; k < L.pi.size(); ++k) {
-    const auto i = L.pi[k], j = L.pj[k];
-    const double d = s_.radius[i] + s_.radius[j] - norm(s_.x[i] - s_.x[j]);
-    if (d > 0) {
-      e += 0.5 * cp.kn * d * d;
-      if (frictional()) e += 0.5 * cp.kt * norm2(s_.history[k]);
-    }
-  }
-  if (s_.config.walls.mode != WallMode::None)
-    for (int w = 0; w < 6; ++w) {
-      const int a = wallAxis(w);
-      for (auto i : L.wall[w]) {
-        const double dist = wallIsHigh(w) ? s_.walls.position[w] - s_.x[i][a] : s_.x[i][a] - s_.walls.position[w];
-        const double d = s_.radius[i] - dist;
-        if (d > 0) e += 0.5 * cp.kw * d * d;
-      }
-    }
-  return e;
-}
-
-std::vector<Elaston> Simulation::elastons() const {
-  const auto& cp = impl_->cp;
-  std::vector<Elaston> out;
-  const auto& L = s_.list;
-  out.reserve(L.pi.size() / 2 + 64);
-  for (std::size_t k = 0; k < L.pi.size(); ++k) {
-    const auto i = L.pi[k], j = L.pj[k];
-    const Vec3 d = s_.x[i] - s_.x[j];
-    const double r = norm(d);
-    const double delta = s_.radius[i] + s_.radius[j] - r;
-    if (delta <= 0) continue;
-    Elaston e;
-    e.a = s_.id[i];
-    e.b = s_.id[j];
-    e.overlap = delta;
-    e.normal = d * (1.0 / r);
-    e.branch = d;
-    Vec3 vrel = s_.v[i] - s_.v[j];
-    if (frictional()) vrel -= cross(s_.omega[i] * s_.radius[i] + s_.omega[j] * s_.radius[j], e.normal);
-    const double vn = dot(vrel, e.normal);
-    e.normalForce = cp.kn * delta - cp.gn * vn;
-    e.energy = 0.5 * cp.kn * delta * delta;
-    if (frictional()) {
-      const Vec3 vt = vrel - e.normal * vn;
-      e.tangentialForce = norm(s_.history[k] * (-cp.kt) - vt * cp.gt);
-      e.energy += 0.5 * cp.kt * norm2(s_.history[k]);
-    }
-    out.push_back(e);
-  }
-  if (s_.config.walls.mode != WallMode::None)
-    for (int w = 0; w < 6; ++w) {
-      const int a = wallAxis(w);
-      const bool high = wallIsHigh(w);
-      for (auto i : L.wall[w]) {
-        const double dist = high ? s_.walls.position[w] - s_.x[i][a] : s_.x[i][a] - s_.walls.position[w];
-        const double delta = s_.radius[i] - dist;
-        if (delta <= 0) continue;
-        Elaston e;
-        e.a = s_.id[i];
-        e.b = wallElastonId(w);
-        e.overlap = delta;
-        e.normal[a] = high ? -1.0 : 1.0;
-        e.branch[a] = high ? -dist : dist;
-        const double vn = high ? s_.walls.velocity[w] - s_.v[i][a] : s_.v[i][a] - s_.walls.velocity[w];
-        e.normalForce = cp.kw * delta - cp.gn * vn;
-        e.energy = 0.5 * cp.kw * delta * delta;
-        out.push_back(e);
-      }
-    }
-  return out;
-}
-
-Observables Simulation::observables() const {
-  Observables o;
-  const auto N = static_cast<std::int64_t>(s_.x.size());
-  o.step = s_.step;
-  o.time = s_.time;
-  o.dt = s_.dt;
-  o.spheres = N;
-  EnergyLedger e = s_.ledger;
-  e.kineticSpheres = 0;
-  for (std::int64_t i = 0; i < N; ++i) {
-    e.kineticSpheres += 0.5 * norm2(s_.v[i]) / s_.invMass[i];
-    if (frictional()) e.kineticSpheres += 0.5 * norm2(s_.omega[i]) / s_.invInertia[i];
-  }
-  e.kineticWalls = 0;
-  for (int w = 0; w < 6; ++w)
-    e.kineticWalls += 0.5 * s_.walls.mass[w] * s_.walls.velocity[w] * s_.walls.velocity[w];
-
-  const bool walls = s_.config.walls.mode != WallMode::None;
-  if (walls) {
-    for (int a = 0; a < 3; ++a) {
-      o.box.lo[a] = s_.walls.position[2 * a];
-      o.box.hi[a] = s_.walls.position[2 * a + 1];
-    }
-  } else {
-    o.box.lo = o.box.hi = s_.x[0];
-    for (std::int64_t i = 0; i < N; ++i)
-      for (int a = 0; a < 3; ++a) {
-        o.box.lo[a] = std::min(o.box.lo[a], s_.x[i][a] - s_.radius[i]);
-        o.box.hi[a] = std::max(o.box.hi[a], s_.x[i][a] + s_.radius[i]);
-      }
-  }
-  o.volume = o.box.volume();
-
-  // One pass over the contacts: elastic energy, Love-Weber stress, contact counts and forces.
-  std::vector<int> nc(N, 0);
-  double sumF = 0, eN = 0, eT = 0;
-  std::int64_t nContacts = 0;
-  const auto elast = elastons();
-  for (const auto& c : elast) {
-    for (int p = 0; p < 3; ++p)
-      for (int q = 0; q < 3; ++q) o.stress[p][q] += c.normalForce * c.normal[p] * c.branch[q];
-    sumF += std::abs(c.normalForce);
-    ++nContacts;
-    ++nc[c.a];
-    if (c.b >= 0) {
-      ++nc[c.b];
-      ++o.contacts;
-    } else {
-      ++o.wallContacts;
-    }
-    const double en = 0.5 * (c.b >= 0 ? impl_->cp.kn : impl_->cp.kw) * c.overlap * c.overlap;
-    eN += en;
-    eT += c.energy - en;
-  }
-  if (frictional()) {
-    // Tangential forces act in the stress too: f = fn n + ft, with ft rebuilt from the springs.
-    const auto& L = s_.list;
-    const auto& cp = impl_->cp;
-    for (std::size_t k = 0; k < L.pi.size(); ++k) {
-      const auto i = L.pi[k], j = L.pj[k];
-      const Vec3 d = s_.x[i] - s_.x[j];
-      if (s_.radius[i] + s_.radius[j] - norm(d) <= 0) continue;
-      const Vec3 n = d * (1.0 / norm(d));
-      const Vec3 vrel = s_.v[i] - s_.v[j] - cross(s_.omega[i] * s_.radius[i] + s_.omega[j] * s_.radius[j], n);
-      const Vec3 vt = vrel - n * dot(vrel, n);
-      const Vec3 ft = s_.history[k] * (-cp.kt) - vt * cp.gt;
-      for (int p = 0; p < 3; ++p)
-        for (int q = 0; q < 3; ++q) o.stress[p][q] += ft[p] * d[q];
-    }
-  }
-  e.elasticNormal = eN;
-  e.elasticTangential = eT;
-  // Energy taken by friction = tangential work minus what the tangential springs still hold.
-  e.friction = s_.ledger.friction - eT;
-  o.energy = e;
-  for (auto& row : o.stress)
-    for (auto& x : row) x /= o.volume;
-  o.meanStress = (o.stress[0][0] + o.stress[1][1] + o.stress[2][2]) / 3.0;
-  o.meanContactForce = nContacts ? sumF / static_cast<double>(nContacts) : 0;
-
-  // Rattlers: spheres with fewer than 4 contacts (frictionless; 2 with friction), removed iteratively.
-  const int threshold = frictional() ? 2 : 4;
-  {
-    std::vector<int> cnt = nc;
-    std::vector<char> rattler(N, 0);
-    bool changed = true;
-    while (changed) {
-      changed = false;
-      for (std::int64_t i = 0; i < N; ++i)
-        if (!rattler[i] && cnt[i] < threshold) {
-          rattler[i] = 1;
-          changed = true;
-        }
-      if (!changed) break;
-      std::fill(cnt.begin(), cnt.end(), 0);
-      for (const auto& c : elast) {
-        if (rattler[c.a]) continue;
-        if (c.b >= 0) {
-          if (rattler[c.b]) continue;
-          ++cnt[c.b];
-        }
-        ++cnt[c.a];
-      }
-    }
-    std::int64_t nr = 0, sumc = 0;
-    for (std::int64_t i = 0; i < N; ++i) {
-      if (rattler[i])
-        ++nr;
-      else
-        sumc += cnt[i];
-    }
-    o.rattlers = nr;
-    o.coordinationNonRattler = N > nr ? static_cast<double>(sumc) / static_cast<double>(N - nr) : 0;
-    for (std::int64_t i = 0; i < N; ++i)
-      if (rattler[s_.id[i]]) {
-        o.kineticRattlers += 0.5 * norm2(s_.v[i]) / s_.invMass[i];
-        if (frictional()) o.kineticRattlers += 0.5 * norm2(s_.omega[i]) / s_.invInertia[i];
-      }
-  }
-  o.coordination = 2.0 * static_cast<double>(o.contacts) / static_cast<double>(N);
-
-  double sumNet = 0, vs = 0;
-  for (std::int64_t i = 0; i < N; ++i) {
-    sumNet += norm(s_.f[i]);
-    vs += 4.0 / 3.0 * M_PI * std::pow(s_.radius[i], 3);
-  }
-  o.packingFraction = vs / o.volume;
-  o.unbalancedForce = o.meanContactForce > 0 ? (sumNet / static_cast<double>(N)) / o.meanContactForce
-                                             : (sumNet > 0 ? INFINITY : 0.0);
-  // Rattlers carry no load: their motion does not disturb the contact network, so it is left out.
-  const double keNet = std::max(e.kinetic() - o.kineticRattlers, 0.0);
-  o.kineticRatio = e.elastic() > 0 ? keNet / e.elastic() : (keNet > 0 ? INFINITY : 0.0);
-
-  const WallControl& wc = s_.config.walls;
-  o.rampDone = wc.rampTime <= 0 || s_.time >= s_.walls.rampStart + wc.rampTime;
-  double err = 0;
-  for (int a = 0; a < 3; ++a) {
-    o.appliedStress[a] = currentAppliedStress(a, s_.time);
-    o.targetStress[a] = wc.stress[a];
-  }
-  if (walls) {
-    const double ref = std::max({wc.stress[0], wc.stress[1], wc.stress[2]});
-    for (int w = 0; w < 6; ++w) {
-      const int a = wallAxis(w);
-      const double A = faceArea_(a);
-      // Force of the spheres on the wall, outward positive.
-      o.wallStress[w] = A > 0 ? (wallIsHigh(w) ? s_.walls.force[w] : -s_.walls.force[w]) / A : 0;
-      const double t = wc.stress[a];
-      const double denom = t > 0 ? t : (ref > 0 ? ref : 1.0);
-      err = std::max(err, std::abs(o.wallStress[w] - t) / denom);
-    }
-  }
-  o.wallStressError = err;
-  return o;
-}
-
-std::shared_ptr<const Snapshot> Simulation::snapshot() const {
-  auto snap = std::make_shared<Snapshot>();
-  const auto N = s_.x.size();
-  snap->positions.resize(N);
-  snap->radii.resize(N);
-  for (std::size_t i = 0; i < N; ++i) {
-    snap->positions[s_.id[i]] = s_.x[i];
-    snap->radii[s_.id[i]] = s_.radius[i];
-  }
-  snap->elastons = elastons();
-  snap->observables = observables();
-  return snap;
 }
 
 void Simulation::restoreState(const State& state) {

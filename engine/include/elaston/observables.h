@@ -12,19 +12,19 @@ namespace elaston {
 /// Kn, which changes the stored energy of existing overlaps) must equal what is stored plus what
 /// the dissipation mechanisms took: wallWork + injected = kinetic + elastic + dissipated(), to O(dt^2).
 struct EnergyLedger {
-  double kineticSpheres = 0;   ///< translational + rotational
+  double kineticSpheres = 0;  ///< translational + rotational
   double kineticWalls = 0;
-  double elasticNormal = 0;    ///< sum 1/2 kn delta^2 over all contacts (walls included)
-  double elasticTangential = 0;///< sum 1/2 kt |xi|^2
-  double wallWork = 0;         ///< work of the applied wall loads
+  double elasticNormal = 0;      ///< sum 1/2 kn delta^2 over all contacts (walls included)
+  double elasticTangential = 0;  ///< sum 1/2 kt |xi|^2
+  double wallWork = 0;           ///< work of the applied wall loads
   double gravityWork = 0;
-  double injected = 0;         ///< energy added by parameter changes (Kn jumps)
-  double dashpot = 0;          ///< normal (and tangential) contact dashpots
-  double friction = 0;         ///< Coulomb sliding
+  double injected = 0;  ///< energy added by parameter changes (Kn jumps)
+  double dashpot = 0;   ///< normal (and tangential) contact dashpots
+  double friction = 0;  ///< Coulomb sliding
   double wallDamping = 0;
-  double viscous = 0;          ///< global viscous damping
-  double local = 0;            ///< Cundall local damping
-  double fire = 0;             ///< kinetic energy removed by FIRE's velocity mixing and resets
+  double viscous = 0;  ///< global viscous damping
+  double local = 0;    ///< Cundall local damping
+  double fire = 0;     ///< kinetic energy removed by FIRE's velocity mixing and resets
   double kinetic() const { return kineticSpheres + kineticWalls; }
   double elastic() const { return elasticNormal + elasticTangential; }
   double dissipated() const { return dashpot + friction + wallDamping + viscous + local + fire; }
@@ -39,9 +39,9 @@ struct Observables {
   EnergyLedger energy;
   /// Love-Weber stress (1/V) sum_c f_i l_j over contacts, walls included (compression positive).
   std::array<std::array<double, 3>, 3> stress{};
-  double meanStress = 0;  ///< trace / 3
-  std::array<double, 6> wallStress{};        ///< contact force on each wall / current face area
-  std::array<double, 3> appliedStress{};     ///< applied (ramped) stress on each axis
+  double meanStress = 0;                  ///< trace / 3
+  std::array<double, 6> wallStress{};     ///< contact force on each wall / current face area
+  std::array<double, 3> appliedStress{};  ///< applied (ramped) stress on each axis
   std::array<double, 3> targetStress{};
   Box box;
   double volume = 0;
@@ -52,10 +52,10 @@ struct Observables {
   double coordination = 0;        ///< 2 * sphere-sphere contacts / spheres
   std::int64_t rattlers = 0;      ///< spheres with fewer than rattlerThreshold contacts, found iteratively
   double coordinationNonRattler = 0;  ///< mean contacts (walls included) of the non-rattlers
-  double unbalancedForce = 0;     ///< mean |net force| / mean |contact force|
-  double kineticRatio = 0;        ///< E_kin of the load-bearing spheres and the walls / E_elastic
-  double kineticRattlers = 0;     ///< E_kin of the rattlers (left out of kineticRatio)
-  double wallStressError = 0;     ///< max relative error of the wall stresses against their targets
+  double unbalancedForce = 0;         ///< mean |net force| / mean |contact force|
+  double kineticRatio = 0;            ///< E_kin of the load-bearing spheres and the walls / E_elastic
+  double kineticRattlers = 0;         ///< E_kin of the rattlers (left out of kineticRatio)
+  double wallStressError = 0;         ///< max relative error of the wall stresses against their targets
   double meanContactForce = 0;
   bool rampDone = false;
 };

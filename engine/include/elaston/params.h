@@ -13,14 +13,14 @@ namespace elaston {
 /// Contact law: F = Kn delta - Gn v_n along the normal (unclamped, as in the letter and LAMMPS
 /// gran/hooke), plus, when mu > 0, a tangential spring Kt xi with Coulomb limit mu |Fn|.
 struct Material {
-  double kn = 1e4;         ///< normal stiffness, (0, inf)
-  double gn = 16.0;        ///< absolute normal dashpot (force per velocity), [0, inf); ignored when restitution > 0
+  double kn = 1e4;   ///< normal stiffness, (0, inf)
+  double gn = 16.0;  ///< absolute normal dashpot (force per velocity), [0, inf); ignored when restitution > 0
   double restitution = 0;  ///< if in (0, 1]: derive gn for this sphere-sphere restitution (equal spheres)
   double density = 1.0;    ///< (0, inf)
   double mu = 0.0;         ///< Coulomb friction, [0, inf); 0 switches off rotation and contact history
   double ktOverKn = 2.0 / 7.0;  ///< tangential stiffness ratio, (0, inf); used only when mu > 0
-  double gtOverGn = 0.0;   ///< tangential dashpot ratio, [0, inf); used only when mu > 0
-  double wallKn = 0.0;     ///< sphere-wall stiffness; 0 means "same as kn"; [0, inf)
+  double gtOverGn = 0.0;        ///< tangential dashpot ratio, [0, inf); used only when mu > 0
+  double wallKn = 0.0;          ///< sphere-wall stiffness; 0 means "same as kn"; [0, inf)
   void validate() const;
 };
 
@@ -69,8 +69,8 @@ struct RelaxationParams {
   /// (straight to the target): it is several times faster at low pressure, and its effect on the
   /// statistics is measured by the speed-against-error study, not assumed away. [0, 0.1]
   double preloadLevel = 0.0;
-  int preloadStages = 3;          ///< [1, 20]
-  double preloadTolerance = 1e-2; ///< (0, 1]
+  int preloadStages = 3;           ///< [1, 20]
+  double preloadTolerance = 1e-2;  ///< (0, 1]
   void validate() const;
 };
 

@@ -37,9 +37,9 @@ const char* runStatusName(RunStatus s);
 
 struct RunResult {
   RunStatus status = RunStatus::Running;
-  std::int64_t steps = 0;   ///< steps taken by this call
+  std::int64_t steps = 0;  ///< steps taken by this call
   double wallSeconds = 0;
-  std::string message;      ///< for BlewUp: the cause and the likely fix
+  std::string message;  ///< for BlewUp: the cause and the likely fix
   Observables final;
 };
 

@@ -13,19 +13,19 @@
 namespace elaston {
 
 struct NeighborList {
-  std::vector<std::int32_t> pi, pj;    ///< half list, flat: pair k is (pi[k], pj[k]), pi < pj by storage order
-  std::vector<std::int32_t> start;     ///< CSR: pairs of sphere i are [start[i], start[i+1])
+  std::vector<std::int32_t> pi, pj;  ///< half list, flat: pair k is (pi[k], pj[k]), pi < pj by storage order
+  std::vector<std::int32_t> start;   ///< CSR: pairs of sphere i are [start[i], start[i+1])
   std::array<std::vector<std::int32_t>, 6> wall;  ///< candidate spheres of each wall, increasing index
-  std::vector<Vec3> xRef;              ///< sphere positions at the last build
-  std::array<double, 6> wallRef{};     ///< wall positions at the last build
+  std::vector<Vec3> xRef;                         ///< sphere positions at the last build
+  std::array<double, 6> wallRef{};                ///< wall positions at the last build
   std::int64_t builds = 0;
 };
 
 struct WallState {
   std::array<double, 6> position{};  ///< plane coordinate along the wall's axis
   std::array<double, 6> velocity{};
-  std::array<double, 6> force{};     ///< contact force on the wall along +axis (from the last evaluation)
-  std::array<double, 6> dashForce{}; ///< the dashpots' share of force
+  std::array<double, 6> force{};      ///< contact force on the wall along +axis (from the last evaluation)
+  std::array<double, 6> dashForce{};  ///< the dashpots' share of force
   std::array<double, 6> mass{};
   std::array<double, 3> rampFrom{};  ///< applied stress at the start of the current ramp
   double rampStart = 0;              ///< time the current ramp began

@@ -35,12 +35,18 @@ struct Vec3 {
   friend bool operator==(const Vec3&, const Vec3&) = default;
 };
 
-inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline double dot(const Vec3& a, const Vec3& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 inline Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline double norm2(const Vec3& a) { return dot(a, a); }
-inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+inline double norm2(const Vec3& a) {
+  return dot(a, a);
+}
+inline double norm(const Vec3& a) {
+  return std::sqrt(dot(a, a));
+}
 
 /// Axis-aligned box [lo, hi].
 struct Box {
@@ -57,11 +63,24 @@ class InvalidParameter : public std::invalid_argument {
 };
 
 /// Wall ids as they appear in elastons (sphere ids are >= 0).
-enum WallId : std::int64_t { kWallXLo = -1, kWallXHi = -2, kWallYLo = -3, kWallYHi = -4, kWallZLo = -5, kWallZHi = -6 };
-inline constexpr std::int64_t wallElastonId(int wall) { return -1 - wall; }
+enum WallId : std::int64_t {
+  kWallXLo = -1,
+  kWallXHi = -2,
+  kWallYLo = -3,
+  kWallYHi = -4,
+  kWallZLo = -5,
+  kWallZHi = -6
+};
+inline constexpr std::int64_t wallElastonId(int wall) {
+  return -1 - wall;
+}
 /// wall index 0..5 = x-, x+, y-, y+, z-, z+; axis = wall / 2, side = wall % 2 (0 low, 1 high).
-inline constexpr int wallAxis(int wall) { return wall / 2; }
-inline constexpr bool wallIsHigh(int wall) { return (wall % 2) == 1; }
+inline constexpr int wallAxis(int wall) {
+  return wall / 2;
+}
+inline constexpr bool wallIsHigh(int wall) {
+  return (wall % 2) == 1;
+}
 const char* wallName(int wall);
 
 }  // namespace elaston
