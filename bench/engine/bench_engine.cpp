@@ -93,9 +93,10 @@ void throughput(const Options& opt) {
     for (int friction = 0; friction < 2; ++friction) {
       Sample sample = letterSample(n, 1);
       SimulationConfig c = letterConfig(1e-4);
-      // A packing near rest is what long runs spend their steps in; it need not be fully converged.
-      c.tolerances.unbalancedForce = c.tolerances.kineticRatio = c.tolerances.wallStress = 1e-2;
-      c.tolerances.maxSteps = opt.smoke ? 2000 : 30000;
+      // A packing at rest is what long runs spend most steps near. For throughput the way it was made
+      // does not matter, so it is preloaded (fast) and then relaxed to the default tolerances.
+      c.relaxation.preloadLevel = 1e-3;
+      c.tolerances.maxSteps = opt.smoke ? 2000 : 100000;
       // Relax frictionless first; the frictional case starts from that packing with mu = 0.5.
       Simulation relaxer(sample, c, 1);
       relaxer.relax();
@@ -104,6 +105,7 @@ void throughput(const Options& opt) {
       relaxed.positions = snap->positions;
       relaxed.box = snap->observables.box;
       if (friction) c.material.mu = 0.5;
+      c.relaxation.preloadLevel = 0;
       double ns1, ns2, nsNoBooks;
       double pairsPerSphere;
       {
