@@ -7,6 +7,17 @@
 #include "elaston/simulation.h"
 #include "parallel/thread_pool.h"
 
+// A number, or exit 2 with a message naming the option and the value.
+static double number(const char* option, const char* text) {
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0') {
+    std::fprintf(stderr, "error: %s = '%s' is not a number\n", option, text);
+    std::exit(2);
+  }
+  return v;
+}
+
 int main(int argc, char** argv) {
   using namespace elaston;
   double p = 2.0;
@@ -16,19 +27,27 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--pressure" && i + 1 < argc)
-      p = std::atof(argv[++i]);
+      p = number("--pressure", argv[++i]);
     else if (a == "--threads" && i + 1 < argc)
-      threads = std::atoi(argv[++i]);
+      threads = static_cast<int>(number("--threads", argv[++i]));
     else if (a == "--method" && i + 1 < argc) {
       std::string m = argv[++i];
-      method = m == "dashpot"   ? Relaxation::Dashpot
-               : m == "viscous" ? Relaxation::Viscous
-               : m == "local"   ? Relaxation::Local
-                                : Relaxation::Fire;
+      if (m == "dashpot")
+        method = Relaxation::Dashpot;
+      else if (m == "viscous")
+        method = Relaxation::Viscous;
+      else if (m == "local")
+        method = Relaxation::Local;
+      else if (m == "fire")
+        method = Relaxation::Fire;
+      else {
+        std::fprintf(stderr, "error: --method = '%s': accepted dashpot, viscous, local, fire\n", m.c_str());
+        return 2;
+      }
     } else if (a == "--dtfactor" && i + 1 < argc)
-      dtFactor = std::atof(argv[++i]);
+      dtFactor = number("--dtfactor", argv[++i]);
     else if (a == "--ramp" && i + 1 < argc)
-      ramp = std::atof(argv[++i]);
+      ramp = number("--pressure", argv[++i]);
     else {
       std::fprintf(stderr,
                    "usage: elaston_demo [--pressure P] [--threads N] [--method dashpot|viscous|local|fire] "
