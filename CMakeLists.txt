@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(ElastonWorkbench VERSION 0.1.0 LANGUAGES CXX)
+project(ElastonWorkbench VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -36,7 +36,16 @@ if(NOT ELASTON_STATS_ONLY)
 endif()
 add_subdirectory(stats)
 if(NOT ELASTON_STATS_ONLY)
+  # Qt6 (Core for the pipeline; Widgets, Charts, Svg, OpenGLWidgets for widgets/), HDF5 before VTK
+  # (platform.md: otherwise HDF5::HDF5 lacks the C++ library).
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Svg OpenGL OpenGLWidgets Test)
+  find_package(HDF5 REQUIRED COMPONENTS C CXX)
+  set(CMAKE_AUTOMOC ON)
   add_subdirectory(app)
+  add_subdirectory(widgets)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/program/CMakeLists.txt)
+    add_subdirectory(app/program)
+  endif()
 endif()
 
 if(ELASTON_BUILD_TESTS)

@@ -1,0 +1,47 @@
+// The full state of one sample in an HDF5 file (samples/<id>/state.h5): everything a run needs to
+// continue bit for bit (`elaston run --from state.h5`), plus what a reader needs to know where it came
+// from. The layout is documented in docs/state_h5.md and read back by h5py.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "elaston/simulation.h"
+#include "elaston/state.h"
+
+namespace elaston::pipeline {
+
+/// Any failure of the pipeline that is the user's to fix (bad file, bad value, unwritable path).
+struct PipelineError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct StateFileMeta {
+  std::string programVersion;  ///< ELASTON_VERSION of the writer
+  std::string experimentJson;  ///< the complete experiment (every parameter) as JSON text
+  std::string sampleId;        ///< e.g. "p03_s05"
+  double pressure = 0;         ///< the sample's target pressure
+  std::uint64_t seed = 0;      ///< the sample's lattice seed
+  std::string status;          ///< run status when written ("Converged", "StepLimit", ...)
+};
+
+/// Writes atomically: `path + ".tmp"` then rename. Throws PipelineError naming the path on failure;
+/// an existing file at `path` is then left as it was.
+void writeStateFile(const std::string& path, const State& state, const StateFileMeta& meta);
+
+struct LoadedState {
+  State state;
+  StateFileMeta meta;
+};
+
+/// Throws PipelineError (naming the path and what is wrong: not HDF5, not an Elaston state file, a
+/// newer format version, a missing or mis-sized dataset, an invalid parameter) on anything it cannot
+/// load exactly.
+LoadedState readStateFile(const std::string& path);
+
+/// A simulation continuing from a loaded state, bit for bit.
+std::unique_ptr<Simulation> simulationFromState(const State& state);
+
+}  // namespace elaston::pipeline
