@@ -24,7 +24,7 @@ struct FigureSpec {
   std::string title, xLabel, yLabel;
   AxisScale xScale = AxisScale::Linear, yScale = AxisScale::Linear;
   std::vector<FigureSeries> series;
-  int width = 800, height = 600;  ///< pixels of the PNG; the SVG has the same size and viewBox
+  int width = 800, height = 600;                 ///< pixels of the PNG; the SVG has the same size and viewBox
   std::optional<double> xMin, xMax, yMin, yMax;  ///< axis ranges; unset: fitted to the data
 };
 

@@ -1,0 +1,43 @@
+// Files that are never half-written: everything goes to a temporary name in the same directory and is
+// renamed over the target only when complete (rename is atomic within a file system). A failure throws
+// PipelineError naming the path and the system's reason, removes the temporary, and leaves an older
+// file of the same name intact.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace elaston::pipeline {
+
+/// Creates the directory and its parents; throws PipelineError if it cannot be created or written.
+void makeDirectories(const std::string& dir);
+/// Writes `content` to `path` atomically (see above), flushed to disk before the rename.
+void writeFileAtomic(const std::string& path, const std::string& content);
+/// Reads a whole file; throws PipelineError naming the path.
+std::string readFile(const std::string& path);
+bool fileExists(const std::string& path);
+/// The temporary name used for `path` (ends in ".tmp"); left-over temporaries are removed on resume.
+std::string temporaryName(const std::string& path);
+/// Removes `*.tmp` files under dir (recursively): leftovers of an interrupted run.
+std::size_t removeTemporaries(const std::string& dir);
+
+/// A CSV table read back: header and rows of cells. Quoted cells ("a,b", "say ""hi""") are supported.
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  /// Index of a column by name (case-insensitive), or -1.
+  int column(const std::string& name) const;
+};
+/// Parses CSV text (comma separated, first non-comment line is the header; lines starting with '#' are
+/// comments). Throws PipelineError naming `origin` and the line for a row with the wrong cell count.
+CsvTable parseCsv(const std::string& text, const std::string& origin);
+
+/// Formats a double with enough digits to read back exactly ("%.17g"), "nan"/"inf" as such.
+std::string exact(double x);
+/// Formats a double for people (6 significant digits).
+std::string brief(double x);
+/// Quotes a CSV cell if it needs it.
+std::string csvCell(const std::string& s);
+
+}  // namespace elaston::pipeline

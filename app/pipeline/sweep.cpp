@@ -1,0 +1,290 @@
+#include "pipeline/sweep.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <filesystem>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "pipeline/files.h"
+#include "statefile/state_file.h"
+
+#ifndef ELASTON_VERSION
+#define ELASTON_VERSION "unknown"
+#endif
+
+namespace elaston::pipeline {
+namespace {
+std::mutex& hdf5Mutex() {
+  static std::mutex m;
+  return m;
+}
+
+std::string elastonsCsv(const std::vector<Elaston>& els) {
+  std::string s;
+  s.reserve(els.size() * 200);
+  s += "# Elaston Workbench " ELASTON_VERSION
+       ": every contact at the end of the run. id < 0 is a wall (-1..-6 = x-,x+,y-,y+,z-,z+).\n"
+       "# force = normal force (repulsive > 0), energy = 1/2 kn overlap^2 (+ 1/2 kt |xi|^2), normal from id2 "
+       "to id1, branch from id2's centre (or the wall contact point) to id1's centre.\n";
+  s +=
+      "id1,id2,overlap,force,tangential_force,energy,normal_x,normal_y,normal_z,branch_x,branch_y,branch_z\n";
+  for (const Elaston& c : els) {
+    s += std::to_string(c.a) + "," + std::to_string(c.b) + "," + exact(c.overlap) + "," +
+         exact(c.normalForce) + "," + exact(c.tangentialForce) + "," + exact(c.energy) + "," +
+         exact(c.normal.x) + "," + exact(c.normal.y) + "," + exact(c.normal.z) + "," + exact(c.branch.x) +
+         "," + exact(c.branch.y) + "," + exact(c.branch.z) + "\n";
+  }
+  return s;
+}
+
+QJsonArray toArray(const std::vector<double>& v) {
+  QJsonArray a;
+  for (double x : v) a.append(x);
+  return a;
+}
+}  // namespace
+
+std::string sampleRecordJson(const SampleRecord& r) {
+  QJsonObject o;
+  o["format"] = "elaston-sample-result";
+  o["format_version"] = 1;
+  o["program_version"] = ELASTON_VERSION;
+  o["id"] = QString::fromStdString(r.task.id);
+  o["pressure_index"] = r.task.pressureIndex;
+  o["sample_index"] = r.task.sampleIndex;
+  o["pressure"] = r.task.pressure;
+  o["seed"] = QString::number(r.task.seed);  // a string: 64-bit seeds do not fit a JSON number exactly
+  o["status"] = QString::fromStdString(r.status);
+  o["converged"] = r.converged;
+  o["message"] = QString::fromStdString(r.message);
+  o["spheres"] = static_cast<double>(r.spheres);
+  o["contacts"] = static_cast<double>(r.contacts);
+  o["wall_contacts"] = static_cast<double>(r.wallContacts);
+  o["rattlers"] = static_cast<double>(r.rattlers);
+  o["steps"] = static_cast<double>(r.steps);
+  o["wall_seconds"] = r.wallSeconds;
+  o["unbalanced_force"] = r.unbalancedForce;
+  o["stress_error"] = r.stressError;
+  o["kinetic_ratio"] = r.kineticRatio;
+  o["volume"] = r.volume;
+  o["initial_volume"] = r.initialVolume;
+  o["packing_fraction"] = r.packingFraction;
+  o["coordination"] = r.coordination;
+  o["coordination_non_rattler"] = r.coordinationNonRattler;
+  o["mean_energy"] = r.meanEnergy;
+  o["mean_force"] = r.meanForce;
+  o["wall_work"] = r.wallWork;
+  o["elastic_energy"] = r.elasticEnergy;
+  o["state_hash"] = QString::number(r.stateHash, 16);
+  o["energies"] = toArray(r.energies);
+  o["forces"] = toArray(r.forces);
+  return QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString();
+}
+
+SampleRecord readSampleRecord(const std::string& path) {
+  const std::string text = readFile(path);
+  QJsonParseError perr;
+  const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(text), &perr);
+  if (perr.error != QJsonParseError::NoError || !doc.isObject())
+    throw PipelineError("'" + path + "' is not a valid sample result (" + perr.errorString().toStdString() +
+                        ")");
+  const QJsonObject o = doc.object();
+  if (o["format"].toString() != "elaston-sample-result")
+    throw PipelineError("'" + path +
+                        "' is not an Elaston sample result (no format \"elaston-sample-result\")");
+  if (o["format_version"].toInt() != 1)
+    throw PipelineError("'" + path + "' has format_version " + std::to_string(o["format_version"].toInt()) +
+                        "; this program reads version 1");
+  SampleRecord r;
+  r.task.id = o["id"].toString().toStdString();
+  r.task.pressureIndex = o["pressure_index"].toInt();
+  r.task.sampleIndex = o["sample_index"].toInt();
+  r.task.pressure = o["pressure"].toDouble();
+  r.task.seed = o["seed"].toString().toULongLong();
+  r.status = o["status"].toString().toStdString();
+  r.converged = o["converged"].toBool();
+  r.message = o["message"].toString().toStdString();
+  r.spheres = static_cast<std::int64_t>(o["spheres"].toDouble());
+  r.contacts = static_cast<std::int64_t>(o["contacts"].toDouble());
+  r.wallContacts = static_cast<std::int64_t>(o["wall_contacts"].toDouble());
+  r.rattlers = static_cast<std::int64_t>(o["rattlers"].toDouble());
+  r.steps = static_cast<std::int64_t>(o["steps"].toDouble());
+  r.wallSeconds = o["wall_seconds"].toDouble();
+  r.unbalancedForce = o["unbalanced_force"].toDouble();
+  r.stressError = o["stress_error"].toDouble();
+  r.kineticRatio = o["kinetic_ratio"].toDouble();
+  r.volume = o["volume"].toDouble();
+  r.initialVolume = o["initial_volume"].toDouble();
+  r.packingFraction = o["packing_fraction"].toDouble();
+  r.coordination = o["coordination"].toDouble();
+  r.coordinationNonRattler = o["coordination_non_rattler"].toDouble();
+  r.meanEnergy = o["mean_energy"].toDouble();
+  r.meanForce = o["mean_force"].toDouble();
+  r.wallWork = o["wall_work"].toDouble();
+  r.elasticEnergy = o["elastic_energy"].toDouble();
+  r.stateHash = o["state_hash"].toString().toULongLong(nullptr, 16);
+  for (auto x : o["energies"].toArray()) r.energies.push_back(x.toDouble());
+  for (auto x : o["forces"].toArray()) r.forces.push_back(x.toDouble());
+  if (r.energies.size() != r.forces.size() || r.task.id.empty() || !(r.task.pressure > 0))
+    throw PipelineError("'" + path +
+                        "' is not a complete sample result (id, pressure or contact lists missing)");
+  return r;
+}
+
+void writeSample(const Experiment& e, const std::string& dir, const SampleSession& session,
+                 const SampleRecord& r) {
+  const std::string sdir = dir + "/samples/" + r.task.id;
+  makeDirectories(sdir);
+  if (e.outputs.elastons)
+    writeFileAtomic(sdir + "/elastons.csv", elastonsCsv(session.simulation().elastons()));
+  if (e.outputs.state) {
+    StateFileMeta meta;
+    meta.programVersion = ELASTON_VERSION;
+    meta.experimentJson = toJson(e);
+    meta.sampleId = r.task.id;
+    meta.pressure = r.task.pressure;
+    meta.seed = r.task.seed;
+    meta.status = r.status;
+    std::lock_guard<std::mutex> lock(hdf5Mutex());  // the HDF5 library is not thread-safe
+    writeStateFile(sdir + "/state.h5", session.simulation().state(), meta);
+  }
+  writeFileAtomic(sdir + "/result.json", sampleRecordJson(r));  // last: marks the sample complete
+}
+
+std::vector<std::string> differingKeys(const Experiment& a, const Experiment& b) {
+  Experiment x = a, y = b;
+  x.outputs = y.outputs = OutputSpec{};
+  x.name = y.name = "";
+  const auto ja = QJsonDocument::fromJson(QByteArray::fromStdString(toJson(x))).object();
+  const auto jb = QJsonDocument::fromJson(QByteArray::fromStdString(toJson(y))).object();
+  std::vector<std::string> keys;
+  for (auto it = ja.begin(); it != ja.end(); ++it) {
+    if (it.value().isObject()) {
+      const auto ga = it.value().toObject(), gb = jb[it.key()].toObject();
+      for (auto jt = ga.begin(); jt != ga.end(); ++jt)
+        if (jt.value() != gb[jt.key()]) keys.push_back(it.key().toStdString() + "." + jt.key().toStdString());
+    } else if (it.value() != jb[it.key()]) {
+      keys.push_back(it.key().toStdString());
+    }
+  }
+  return keys;
+}
+
+SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOptions& options) {
+  e.validate();
+  makeDirectories(dir);
+  makeDirectories(dir + "/samples");
+  removeTemporaries(dir);
+  const std::string expPath = dir + "/experiment.json";
+  if (fileExists(expPath)) {
+    const Experiment old = parseExperiment(readFile(expPath), Experiment{}, expPath);
+    const auto diff = differingKeys(old, e);
+    if (!diff.empty()) {
+      std::string list;
+      for (std::size_t i = 0; i < diff.size() && i < 5; ++i) list += (i ? ", " : "") + diff[i];
+      throw PipelineError("'" + dir + "' holds the results of a different experiment (" + list +
+                          " differ); use another --out directory, or the same parameters to resume");
+    }
+  }
+  writeFileAtomic(expPath, toJson(e));
+
+  const auto tasks = planSweep(e);
+  SweepResult result;
+  std::vector<std::optional<SampleRecord>> records(tasks.size());
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const std::string path = dir + "/samples/" + tasks[i].id + "/result.json";
+    if (fileExists(path)) {
+      records[i] = readSampleRecord(path);
+      ++result.skipped;
+    } else {
+      todo.push_back(i);
+    }
+  }
+
+  int jobs =
+      options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  jobs = std::max(1, std::min<int>(jobs, static_cast<int>(todo.size())));
+
+  std::mutex m;
+  SweepProgress prog;
+  prog.total = tasks.size();
+  prog.skipped = result.skipped;
+  prog.done = result.skipped;
+  const auto start = std::chrono::steady_clock::now();
+  double busySeconds = 0;  // summed wall seconds of the samples run now
+  std::size_t next = 0, ranNow = 0;
+  auto report = [&](const std::string& last) {  // under m
+    prog.elapsedSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    prog.lastFinished = last;
+    const std::size_t left = prog.total - prog.done - prog.failed;
+    prog.etaSeconds =
+        ranNow > 0 ? busySeconds / static_cast<double>(ranNow) * static_cast<double>(left) / jobs : -1;
+    if (left == 0) prog.etaSeconds = 0;
+    if (options.progress) options.progress(prog);
+  };
+  {
+    std::lock_guard<std::mutex> lock(m);
+    report("");
+  }
+  auto cancelled = [&] { return options.cancel && options.cancel->load(); };
+  auto worker = [&]() {
+    while (true) {
+      std::size_t i;
+      {
+        std::lock_guard<std::mutex> lock(m);
+        if (next >= todo.size() || cancelled()) return;
+        i = todo[next++];
+        ++prog.running;
+        report("");
+      }
+      const SampleTask& t = tasks[i];
+      std::string error;
+      std::optional<SampleRecord> rec;
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        SampleSession session(e, t);
+        const RunResult rr = session.relax({}, options.cancel);
+        if (rr.status != RunStatus::Cancelled) {
+          SampleRecord r = session.record();
+          if (rr.status == RunStatus::BlewUp) error = t.id + ": " + rr.message;
+          writeSample(e, dir, session, r);
+          rec = std::move(r);
+        }
+      } catch (const std::exception& ex) {
+        error = t.id + ": " + ex.what();
+      }
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::lock_guard<std::mutex> lock(m);
+      --prog.running;
+      if (rec) {
+        busySeconds += secs;
+        ++ranNow;
+        ++result.ran;
+        ++prog.done;
+        records[i] = std::move(rec);
+      }
+      if (!error.empty()) {
+        result.errors.push_back(error);
+        if (!records[i]) ++prog.failed, ++result.failed;
+      }
+      if (rec || !error.empty()) report(t.id);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (auto& th : threads) th.join();
+  result.cancelled = cancelled();
+  for (auto& r : records)
+    if (r) result.records.push_back(std::move(*r));
+  return result;
+}
+
+}  // namespace elaston::pipeline

@@ -1,0 +1,53 @@
+// A sweep: every (pressure, sample) task of an experiment run in parallel on the available cores, each
+// finished sample written to DIR/samples/<id>/ at once. Running again on the same DIR resumes: samples
+// whose result.json exists are read back, not run again. Cancelling (Ctrl-C) stops the running samples
+// at their next check and writes nothing for them, so DIR only ever holds complete files.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "pipeline/experiment.h"
+#include "pipeline/sample_run.h"
+
+namespace elaston::pipeline {
+
+struct SweepProgress {
+  std::size_t total = 0, done = 0, skipped = 0, failed = 0, running = 0;
+  double elapsedSeconds = 0, etaSeconds = -1;  ///< -1: not known yet
+  std::string lastFinished;                    ///< id of the sample that just finished
+};
+
+struct SweepOptions {
+  int jobs = 0;  ///< samples run at once; 0: the number of cores
+  const std::atomic<bool>* cancel = nullptr;
+  /// Called (serialised, from any thread) when a sample starts or finishes.
+  std::function<void(const SweepProgress&)> progress;
+};
+
+struct SweepResult {
+  std::vector<SampleRecord> records;  ///< every complete sample, in task order (run now or read back)
+  std::size_t ran = 0, skipped = 0, failed = 0;
+  bool cancelled = false;
+  std::vector<std::string> errors;  ///< one line per failed sample (blew up, or an error writing it)
+};
+
+/// Runs (or resumes) the sweep in `dir`. Throws PipelineError if dir cannot be written or holds the
+/// results of a different experiment (naming the first key that differs).
+SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOptions& options = {});
+
+/// Writes one finished sample into dir/samples/<id>/ (elastons.csv, state.h5 as the outputs ask; then
+/// result.json, last). Thread-safe (HDF5 calls are serialised).
+void writeSample(const Experiment& e, const std::string& dir, const SampleSession& session,
+                 const SampleRecord& r);
+/// Reads samples/<id>/result.json back. Throws PipelineError naming the file if it is not a valid record.
+SampleRecord readSampleRecord(const std::string& path);
+std::string sampleRecordJson(const SampleRecord& r);
+
+/// Keys whose values differ between two experiments (outputs.* ignored).
+std::vector<std::string> differingKeys(const Experiment& a, const Experiment& b);
+
+}  // namespace elaston::pipeline
