@@ -1,0 +1,495 @@
+#include "program/cli.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "pipeline/analysis.h"
+#include "pipeline/experiment.h"
+#include "pipeline/files.h"
+#include "pipeline/outputs.h"
+#include "pipeline/report.h"
+#include "pipeline/sweep.h"
+#include "statefile/state_file.h"
+
+#ifndef ELASTON_VERSION
+#define ELASTON_VERSION "unknown"
+#endif
+
+namespace elaston::cli {
+using namespace elaston::pipeline;
+
+namespace {
+std::atomic<bool> g_cancel{false};
+std::atomic<int> g_signals{0};
+
+extern "C" void onInterrupt(int sig) {
+  if (g_signals.fetch_add(1) >= 1) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  g_cancel.store(true);
+}
+
+const char* kRunHelp =
+    "usage: elaston run [FILE] [--preset NAME] [--set key=value]... --out DIR [--jobs N]\n"
+    "       elaston run --from STATE.h5 [--set tolerances.key=value]... --out DIR\n"
+    "\n"
+    "Runs an experiment: every (pressure, sample) of its sweep relaxed to static equilibrium, in parallel,\n"
+    "then the statistics, the figures and the report, all written into DIR.\n"
+    "\n"
+    "  FILE              experiment file (JSON); its keys override the preset (default preset: paper)\n"
+    "  --preset NAME     start from a built-in preset: paper (the letter's set-up), quick (a small sweep)\n"
+    "  --set key=value   override one key after FILE (value in JSON syntax), e.g. --set material.kn=2e4\n"
+    "                    or --set sweep.pressures=[1,10,100]; `elaston keys` lists every key\n"
+    "  --out DIR         output directory (created); running again on the same DIR resumes\n"
+    "  --jobs N          samples run at once, [1, 256] (default: the number of cores)\n"
+    "  --from STATE.h5   continue one saved sample (samples/<id>/state.h5) bit for bit\n"
+    "  --quiet           no progress output\n"
+    "\n"
+    "Ctrl-C stops cleanly: finished samples stay in DIR, nothing half-written; run again to resume.\n"
+    "Outputs (README \"Outputs\"): experiment.json, summary.csv, fits.csv, samples/<id>/{elastons.csv,\n"
+    "state.h5,result.json}, histograms/*.csv, figures/*.png|svg, report.html.\n";
+
+const char* kAnalyzeHelp =
+    "usage: elaston analyze CONTACTS.csv --out DIR [--kn VALUE] [--include-walls] [--bootstrap N]\n"
+    "\n"
+    "The workbench's statistics on contact data from anywhere (LAMMPS, YADE, ... exported to CSV).\n"
+    "CONTACTS.csv: comma separated, a header row naming the columns; '#' lines are comments. Columns\n"
+    "recognised by name (case-insensitive; others are ignored):\n"
+    "  force     normal contact force F (>= 0)\n"
+    "  energy    elastic energy of the contact (>= 0); if missing, E = F^2 / (2 Kn) (needs --kn)\n"
+    "  overlap   normal overlap; with --kn and no energy/force columns, E = Kn overlap^2 / 2, F = Kn overlap\n"
+    "  id1, id2  the two bodies; a negative id is a wall (left out unless --include-walls)\n"
+    "At least one of force, energy, overlap is needed.\n"
+    "  --kn VALUE        contact stiffness Kn (> 0): needed for force fits and conversions\n"
+    "  --include-walls   keep contacts with a wall (an id < 0)\n"
+    "  --bootstrap N     parametric-bootstrap replicas for KS p-values, [0, 100000] (default 100)\n"
+    "Writes DIR/fits.csv, DIR/analysis.json, DIR/histograms/*.csv, DIR/figures/*.png|svg, DIR/report.html.\n";
+
+bool parseDouble(const std::string& s, double& v) {
+  try {
+    std::size_t pos = 0;
+    v = std::stod(s, &pos);
+    return pos == s.size();
+  } catch (...) {
+    return false;
+  }
+}
+bool parseInt(const std::string& s, long long& v) {
+  try {
+    std::size_t pos = 0;
+    v = std::stoll(s, &pos);
+    return pos == s.size();
+  } catch (...) {
+    return false;
+  }
+}
+
+std::string duration(double s) {
+  if (s < 0) return "--:--";
+  const long t = std::lround(s);
+  char b[32];
+  if (t >= 3600)
+    std::snprintf(b, sizeof b, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
+  else
+    std::snprintf(b, sizeof b, "%ld:%02ld", t / 60, t % 60);
+  return b;
+}
+
+class ProgressPrinter {
+ public:
+  ProgressPrinter(std::ostream& err, bool quiet) : err_(err), quiet_(quiet), tty_(::isatty(2) == 1) {}
+  void operator()(const SweepProgress& p) {
+    if (quiet_) return;
+    if (tty_) {
+      const int width = 30;
+      const double frac = p.total ? static_cast<double>(p.done + p.failed) / static_cast<double>(p.total) : 1.0;
+      const int fill = static_cast<int>(frac * width);
+      err_ << "\r[" << std::string(static_cast<std::size_t>(fill), '#')
+           << std::string(static_cast<std::size_t>(width - fill), '.') << "] " << (p.done + p.failed) << "/"
+           << p.total << " samples, " << p.running << " running, elapsed " << duration(p.elapsedSeconds) << ", ETA "
+           << duration(p.etaSeconds) << (p.failed ? ", " + std::to_string(p.failed) + " failed" : "") << "   "
+           << std::flush;
+      if (p.done + p.failed == p.total) err_ << "\n";
+    } else if (!p.lastFinished.empty() || p.done + p.failed == p.skipped) {
+      if (p.lastFinished.empty() && printedStart_) return;
+      printedStart_ = true;
+      err_ << "progress: " << (p.done + p.failed) << "/" << p.total << " samples"
+           << (p.lastFinished.empty() ? "" : " (" + p.lastFinished + " done)") << ", elapsed "
+           << duration(p.elapsedSeconds) << ", ETA " << duration(p.etaSeconds) << "\n"
+           << std::flush;
+    }
+  }
+
+ private:
+  std::ostream& err_;
+  bool quiet_, tty_;
+  bool printedStart_ = false;
+};
+
+// ---- Results of one set of contacts: analysis.json -------------------------------------------------------
+std::string analysisJson(const ContactAnalysis& c, const std::string& source) {
+  std::ostringstream s;
+  const auto& be = c.fits.ml.boseEinstein;
+  const auto& mb = c.fits.ml.maxwellBoltzmann;
+  auto num = [](double x) { return std::isfinite(x) ? exact(x) : std::string("null"); };
+  s << "{\n  \"format\": \"elaston-analysis\",\n  \"program_version\": \"" ELASTON_VERSION "\",\n"
+    << "  \"source\": \"" << source << "\",\n  \"contacts\": " << c.fits.contacts
+    << ",\n  \"dropped_zero_energies\": " << c.fits.droppedZeroEnergies << ",\n  \"kn\": " << num(c.kn)
+    << ",\n  \"mean_energy\": " << num(c.fits.meanEnergy) << ",\n  \"be\": {\"beta\": " << num(be.beta)
+    << ", \"beta_err\": " << num(be.betaError) << ", \"mu\": " << num(be.mu) << ", \"mu_err\": " << num(be.muError)
+    << ", \"at_boundary\": " << (be.atBoundary ? "true" : "false") << ", \"mu_lower95\": " << num(be.muLowerLimit95)
+    << "},\n  \"mb\": {\"beta\": " << num(mb.beta) << ", \"beta_err\": " << num(mb.betaError) << "},\n"
+    << "  \"best_energy_law_aicc\": \"" << stats::toString(c.fits.ml.bestByAicc) << "\",\n"
+    << "  \"best_force_law_aicc\": \""
+    << (c.extras.forceLaws.ok ? stats::toString(c.extras.forceLaws.bestByAicc) : "") << "\"\n}\n";
+  return s.str();
+}
+
+void writeAnalysisReport(const std::string& dir, const ContactAnalysis& c, const std::vector<NamedFigure>& figures,
+                         const std::vector<std::string>& notes, const std::string& source) {
+  std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>elaston analyze: " +
+                  source + "</title><style>body{font-family:sans-serif;max-width:1100px;margin:2em auto}"
+                           "img{max-width:100%}</style></head><body>\n<h1>Contact statistics of " +
+                  source + "</h1>\n";
+  h += "<p>" + std::to_string(c.fits.contacts) + " contacts with E &gt; 0 (" +
+       std::to_string(c.fits.droppedZeroEnergies) + " with E = 0 left out), Kn = " + brief(c.kn) + ".</p>\n";
+  h += "<p><b>Energies:</b> " + c.fits.ml.summary + "</p>\n";
+  if (c.extras.forceLaws.ok) h += "<p><b>Forces:</b> " + c.extras.forceLaws.verdict + "</p>\n";
+  const auto& L = c.fits.letterBe.forceFit;
+  h += "<p>The letter's procedure (least squares on the force histogram): beta = " + brief(L.beta) + " &plusmn; " +
+       brief(L.betaError) + ", mu = " + brief(L.mu) + " &plusmn; " + brief(L.muError) +
+       ", R<sup>2</sup> = " + brief(L.rSquared) + " (the letter: 5.13 &plusmn; 0.12, &minus;0.0056 &plusmn; 0.0009, 0.999). "
+       "Every fit is in <code>fits.csv</code>.</p>\n";
+  for (auto& f : figures) h += "<figure><img src=\"figures/" + f.name + ".png\"><figcaption>" + f.spec.title +
+                               "</figcaption></figure>\n";
+  for (auto& n : notes) h += "<p>Note: " + n + "</p>\n";
+  h += "</body></html>\n";
+  writeFileAtomic(dir + "/report.html", h);
+}
+
+int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::ostream& out, std::ostream& err) {
+  std::string input, outDir;
+  double kn = std::nan("");
+  bool walls = false;
+  long long boot = 100;
+  for (std::size_t i = 1; i < a.size(); ++i) {
+    const std::string& o = a[i];
+    auto value = [&](const char* name) -> std::string {
+      if (i + 1 >= a.size()) throw PipelineError(std::string(name) + " needs a value");
+      return a[++i];
+    };
+    if (o == "--help" || o == "-h") {
+      out << kAnalyzeHelp;
+      return 0;
+    } else if (o == "--out") {
+      outDir = value("--out");
+    } else if (o == "--kn") {
+      const std::string v = value("--kn");
+      if (!parseDouble(v, kn) || !(kn > 0) || !std::isfinite(kn))
+        throw PipelineError("--kn " + v + " is out of range: accepted a number in (0, inf)");
+    } else if (o == "--include-walls") {
+      walls = true;
+    } else if (o == "--bootstrap") {
+      const std::string v = value("--bootstrap");
+      if (!parseInt(v, boot) || boot < 0 || boot > 100000)
+        throw PipelineError("--bootstrap " + v + " is out of range: accepted an integer in [0, 100000]");
+    } else if (!o.empty() && o[0] == '-') {
+      throw PipelineError("elaston analyze: unknown option '" + o + "' (see elaston analyze --help)");
+    } else if (input.empty()) {
+      input = o;
+    } else {
+      throw PipelineError("elaston analyze: one CONTACTS.csv only (got '" + input + "' and '" + o + "')");
+    }
+  }
+  if (input.empty()) throw PipelineError("elaston analyze: no CONTACTS.csv given (see elaston analyze --help)");
+  if (outDir.empty()) throw PipelineError("elaston analyze: --out DIR is required");
+  const CsvTable t = parseCsv(readFile(input), input);
+  const int cf = t.column("force"), ce = t.column("energy"), co = t.column("overlap"), c1 = t.column("id1"),
+            c2 = t.column("id2");
+  if (cf < 0 && ce < 0 && co < 0)
+    throw PipelineError(input + ": no column named force, energy or overlap (header: " +
+                        [&] {
+                          std::string h;
+                          for (auto& c : t.header) h += (h.empty() ? "" : ",") + c;
+                          return h;
+                        }() +
+                        ")");
+  const bool haveKn = std::isfinite(kn);
+  if (ce < 0 && !haveKn)
+    throw PipelineError(input + ": without an energy column the energies come from E = F^2 / (2 Kn): give --kn");
+  std::vector<double> energies, forces;
+  std::size_t wallsLeft = 0;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    auto cell = [&](int c, const char* name) {
+      double v;
+      if (!parseDouble(t.rows[r][static_cast<std::size_t>(c)], v) || !std::isfinite(v) || v < 0)
+        throw PipelineError(input + ": row " + std::to_string(r + 1) + ", column " + name + " = '" +
+                            t.rows[r][static_cast<std::size_t>(c)] + "': accepted a finite number >= 0");
+      return v;
+    };
+    if (!walls && (c1 >= 0 || c2 >= 0)) {
+      long long i1 = 0, i2 = 0;
+      if (c1 >= 0) parseInt(t.rows[r][static_cast<std::size_t>(c1)], i1);
+      if (c2 >= 0) parseInt(t.rows[r][static_cast<std::size_t>(c2)], i2);
+      if (i1 < 0 || i2 < 0) {
+        ++wallsLeft;
+        continue;
+      }
+    }
+    double E = std::nan(""), F = std::nan("");
+    if (ce >= 0) E = cell(ce, "energy");
+    if (cf >= 0) F = cell(cf, "force");
+    if (co >= 0 && haveKn && cf < 0) F = kn * cell(co, "overlap");
+    if (ce < 0) E = F * F / (2.0 * kn);
+    energies.push_back(E);
+    if (std::isfinite(F)) forces.push_back(F);
+  }
+  if (!haveKn) {
+    // Forces cannot be related to energies without Kn; fit the energies only.
+    forces.clear();
+    kn = 1.0;
+    err << "note: no --kn: the force laws are fitted on F = sqrt(2 E) (Kn = 1); give --kn for forces in your units\n";
+  }
+  const ContactAnalysis c = analyseContacts(energies, forces, kn, static_cast<int>(boot), 1);
+  makeDirectories(outDir);
+  writeFileAtomic(outDir + "/fits.csv", fitsCsvHeader() + fitsCsvRows(std::nan(""), std::nan(""), c.fits, c.extras));
+  writeFileAtomic(outDir + "/analysis.json", analysisJson(c, input));
+  const auto figs = contactFigures(c, 1000, 720, "");
+  const auto notes = writeFigures(outDir, figs, sv.figures);
+  writeAnalysisReport(outDir, c, sv.figures ? figs : std::vector<NamedFigure>{}, notes, input);
+  for (auto& n : notes) err << "note: " << n << "\n";
+  const auto& be = c.fits.ml.boseEinstein;
+  out << c.fits.contacts << " contacts" << (wallsLeft ? " (" + std::to_string(wallsLeft) + " wall contacts left out)" : "")
+      << ": BE beta = " << brief(be.beta) << " +- " << brief(be.betaError) << ", mu = " << brief(be.mu)
+      << (be.atBoundary ? " (at its bound 0-)" : " +- " + brief(be.muError))
+      << "; preferred energy law by AICc: " << stats::toString(c.fits.ml.bestByAicc) << "\n"
+      << "wrote " << outDir << "/fits.csv, analysis.json, report.html\n";
+  return 0;
+}
+
+// ---- run ------------------------------------------------------------------------------------------------
+void forceNetworkImage(const Experiment& e, const std::string& dir, const SweepResult& sweep, const Services& sv,
+                       std::vector<std::string>& images, std::ostream& err) {
+  if (!e.outputs.image3d) return;
+  if (!sv.forceNetworkImage) {
+    err << "note: no 3D image (this build has no force-network renderer)\n";
+    return;
+  }
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) {
+    err << "note: no 3D image of the force network: no display (run under xvfb-run to get one)\n";
+    return;
+  }
+  const SampleRecord* pick = nullptr;
+  for (auto& r : sweep.records)
+    if (r.converged && (!pick || r.task.pressure > pick->task.pressure)) pick = &r;
+  if (!pick) return;
+  const std::string state = dir + "/samples/" + pick->task.id + "/state.h5";
+  if (!fileExists(state)) {
+    err << "note: no 3D image: " << state << " was not written (outputs.state = false)\n";
+    return;
+  }
+  try {
+    const auto loaded = readStateFile(state);
+    const auto sim = simulationFromState(loaded.state);
+    makeDirectories(dir + "/figures");
+    sv.forceNetworkImage(*sim->snapshot(), dir + "/figures/force_network.png", e.outputs.figureWidth,
+                         e.outputs.figureHeight);
+    images.push_back("force_network.png");
+  } catch (const std::exception& ex) {
+    err << "note: no 3D image: " << ex.what() << "\n";
+  }
+}
+
+int finishStudy(const Experiment& e, const std::string& dir, const SweepResult& sweep, const Services& sv,
+                std::ostream& out, std::ostream& err) {
+  for (auto& m : sweep.errors) err << "error: " << m << "\n";
+  if (sweep.cancelled) {
+    err << "interrupted: " << sweep.records.size() << " samples are complete in " << dir
+        << "; run the same command again to resume\n";
+    return 130;
+  }
+  StudyAnalysis a;
+  try {
+    a = analyseStudy(e, sweep.records);
+  } catch (const PipelineError& ex) {
+    writeFileAtomic(dir + "/summary.csv", summaryCsv(sweep.records, a));
+    err << "error: " << ex.what() << "\n";
+    return 1;
+  }
+  std::vector<std::string> images;
+  forceNetworkImage(e, dir, sweep, sv, images, err);
+  const auto res = writeStudyOutputs(e, dir, sweep, a, sv.figures, images);
+  for (auto& n : res.notes) err << "note: " << n << "\n";
+  std::size_t conv = a.used.size();
+  out << sweep.records.size() << " samples (" << sweep.ran << " run now, " << sweep.skipped << " read back), " << conv
+      << " at static equilibrium\n";
+  for (std::size_t i = 0; i < a.ensemble.pressures.size(); ++i) {
+    const auto& p = a.ensemble.pressures[i];
+    const auto& be = p.pooled.ml.boseEinstein;
+    out << "  p = " << std::setw(8) << brief(p.pressure) << ": beta = " << brief(be.beta) << " +- "
+        << brief(be.betaError) << ", mu = " << brief(be.mu)
+        << (be.atBoundary ? " (at its bound 0-)" : " +- " + brief(be.muError))
+        << ", <E> = " << brief(p.pooled.meanEnergy) << ", preferred energy law: " << stats::toString(p.pooled.ml.bestByAicc)
+        << "\n";
+  }
+  out << "wrote " << dir << "/report.html, summary.csv, fits.csv\n";
+  return sweep.failed > 0 ? 1 : 0;
+}
+
+int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostream& out, std::ostream& err) {
+  std::string file, presetName, outDir, from;
+  std::vector<std::string> sets;
+  long long jobs = 0;
+  bool quiet = false;
+  for (std::size_t i = 1; i < a.size(); ++i) {
+    const std::string& o = a[i];
+    auto value = [&](const char* name) -> std::string {
+      if (i + 1 >= a.size()) throw PipelineError(std::string(name) + " needs a value");
+      return a[++i];
+    };
+    if (o == "--help" || o == "-h") {
+      out << kRunHelp;
+      return 0;
+    } else if (o == "--preset") {
+      presetName = value("--preset");
+    } else if (o == "--set") {
+      sets.push_back(value("--set"));
+    } else if (o.rfind("--set=", 0) == 0) {
+      sets.push_back(o.substr(6));
+    } else if (o == "--out") {
+      outDir = value("--out");
+    } else if (o == "--jobs" || o == "-j") {
+      const std::string v = value("--jobs");
+      if (!parseInt(v, jobs) || jobs < 1 || jobs > 256)
+        throw PipelineError("--jobs " + v + " is out of range: accepted an integer in [1, 256]");
+    } else if (o == "--from") {
+      from = value("--from");
+    } else if (o == "--quiet" || o == "-q") {
+      quiet = true;
+    } else if (!o.empty() && o[0] == '-') {
+      throw PipelineError("elaston run: unknown option '" + o + "' (see elaston run --help)");
+    } else if (file.empty()) {
+      file = o;
+    } else {
+      throw PipelineError("elaston run: one experiment FILE only (got '" + file + "' and '" + o + "')");
+    }
+  }
+  if (outDir.empty()) throw PipelineError("elaston run: --out DIR is required (see elaston run --help)");
+  installInterruptHandler();
+  ProgressPrinter printer(err, quiet);
+
+  if (!from.empty()) {
+    if (!file.empty() || !presetName.empty())
+      throw PipelineError("elaston run --from: the experiment comes from the state file; no FILE or --preset");
+    LoadedState loaded = readStateFile(from);
+    Experiment e = parseExperiment(loaded.meta.experimentJson, Experiment{}, from + " (its experiment)");
+    for (auto& s : sets) {
+      const std::string key = s.substr(0, s.find('='));
+      if (key.rfind("tolerances.", 0) != 0 && key.rfind("outputs.", 0) != 0)
+        throw PipelineError("--set " + s + ": with --from only tolerances.* and outputs.* can change (the state "
+                            "fixes the rest)");
+      applySetting(e, s);
+    }
+    loaded.state.config.tolerances = e.config.tolerances;
+    SampleTask task;
+    for (auto& t : planSweep(e))
+      if (t.id == loaded.meta.sampleId) task = t;
+    if (task.id.empty()) {
+      task.id = loaded.meta.sampleId.empty() ? "from" : loaded.meta.sampleId;
+      task.pressure = loaded.meta.pressure;
+      task.seed = loaded.meta.seed;
+    }
+    SampleSession session(e, task, simulationFromState(loaded.state));
+    makeDirectories(outDir);
+    writeFileAtomic(outDir + "/experiment.json", toJson(e));
+    if (!quiet) err << "continuing " << task.id << " from step " << session.simulation().state().step << "\n";
+    const RunResult rr = session.relax({}, &g_cancel);
+    if (rr.status == RunStatus::Cancelled) {
+      err << "interrupted: nothing written for " << task.id << "\n";
+      return 130;
+    }
+    const SampleRecord r = session.record();
+    writeSample(e, outDir, session, r);
+    SweepResult sweep;
+    sweep.records.push_back(r);
+    sweep.ran = 1;
+    if (rr.status == RunStatus::BlewUp) sweep.errors.push_back(task.id + ": " + rr.message);
+    out << task.id << ": " << r.status << " after " << r.steps << " more steps (step " << session.simulation().state().step
+        << "), state hash " << std::hex << r.stateHash << std::dec << "\n";
+    return finishStudy(e, outDir, sweep, sv, out, err);
+  }
+
+  Experiment e = preset(presetName.empty() ? "paper" : presetName);
+  if (!file.empty()) e = loadExperiment(file, e);
+  for (auto& s : sets) applySetting(e, s);
+  e.validate();
+  SweepOptions so;
+  so.jobs = static_cast<int>(jobs);
+  so.cancel = &g_cancel;
+  so.progress = [&](const SweepProgress& p) { printer(p); };
+  if (!quiet)
+    err << "elaston " ELASTON_VERSION ": experiment '" << e.name << "', " << e.pressures().size() << " pressures x "
+        << e.sweep.samples << " samples -> " << outDir << "\n";
+  const SweepResult sweep = runSweep(e, outDir, so);
+  return finishStudy(e, outDir, sweep, sv, out, err);
+}
+
+int keysCommand(std::ostream& out) {
+  out << "Experiment keys (JSON: nested objects, e.g. {\"material\": {\"kn\": 1e4}}; --set material.kn=1e4):\n\n";
+  for (auto& k : experimentKeys())
+    out << "  " << std::left << std::setw(34) << k.key << std::setw(9) << k.type << " default " << std::setw(12)
+        << k.defaultValue << " accepted " << k.range << "\n      " << k.doc << "\n";
+  return 0;
+}
+}  // namespace
+
+void installInterruptHandler() {
+  g_cancel.store(false);
+  g_signals.store(0);
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+}
+
+std::string usage() {
+  return "Elaston Workbench " ELASTON_VERSION
+         ": contact-force statistics of granular packings.\n\n"
+         "usage: elaston                 open the workbench window (needs a display)\n"
+         "       elaston run ...         run an experiment headless (elaston run --help)\n"
+         "       elaston analyze ...     statistics of contact data from any code (elaston analyze --help)\n"
+         "       elaston speed-study ... speed against error of the relaxation (elaston speed-study --help)\n"
+         "       elaston keys            every experiment key with its default and accepted range\n"
+         "       elaston --version\n";
+}
+
+int runCommand(const std::vector<std::string>& args, const Services& services, std::ostream& out, std::ostream& err) {
+  try {
+    if (args.empty() || args[0] == "help" || args[0] == "--help" || args[0] == "-h") {
+      out << usage();
+      return 0;
+    }
+    if (args[0] == "--version") {
+      out << "elaston " ELASTON_VERSION "\n";
+      return 0;
+    }
+    if (args[0] == "run") return runCommand_(args, services, out, err);
+    if (args[0] == "analyze" || args[0] == "analyse") return analyzeCommand(args, services, out, err);
+    if (args[0] == "keys" || args[0] == "--help-keys") return keysCommand(out);
+    err << "elaston: unknown command '" << args[0] << "'\n\n" << usage();
+    return 1;
+  } catch (const std::exception& ex) {
+    err << "error: " << ex.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace elaston::cli

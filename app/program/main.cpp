@@ -1,0 +1,55 @@
+// elaston: the workbench window with no arguments (when a display is there), else the command line.
+#include <QApplication>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "program/cli.h"
+
+#ifdef HAVE_ELASTON_CHARTS
+#include "charts/figure_renderer.h"
+#endif
+#ifdef HAVE_ELASTON_VIEW3D
+#include "view3d/force_network_image.h"
+#endif
+#ifdef HAVE_ELASTON_WINDOW
+#include "window/workbench.h"
+#endif
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  const char* display = std::getenv("DISPLAY");
+  [[maybe_unused]] const bool haveDisplay = display && *display;
+  if (args.empty() || args[0] == "gui") {
+#ifdef HAVE_ELASTON_WINDOW
+    if (!haveDisplay) {
+      std::cerr << "elaston: no display for the window (DISPLAY is not set).\n"
+                   "Run a study headless instead, e.g.: elaston run --preset paper --out study\n\n"
+                << elaston::cli::usage();
+      return 1;
+    }
+    return elaston::window::runWorkbench(argc, argv, std::vector<std::string>(args.begin() + (args.empty() ? 0 : 1), args.end()));
+#else
+    std::cerr << "elaston: this build has no window\n\n" << elaston::cli::usage();
+    return args.empty() ? 0 : 1;
+#endif
+  }
+  // Headless: QtCharts draws offscreen (it needs a QApplication, not an X server). VTK, for the 3D
+  // image, opens its own X connection when DISPLAY is set.
+  if (!std::getenv("QT_QPA_PLATFORM")) setenv("QT_QPA_PLATFORM", "offscreen", 1);
+  int qargc = 1;
+  QApplication app(qargc, argv);
+  elaston::cli::Services services;
+#ifdef HAVE_ELASTON_CHARTS
+  elaston::charts::QtChartsFigureRenderer renderer;
+  services.figures = &renderer;
+#endif
+#ifdef HAVE_ELASTON_VIEW3D
+  services.forceNetworkImage = [](const elaston::Snapshot& s, const std::string& path, int w, int h) {
+    elaston::view3d::renderForceNetworkPng(s, path, w, h);
+  };
+#endif
+  return elaston::cli::runCommand(args, services, std::cout, std::cerr);
+}
