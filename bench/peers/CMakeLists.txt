@@ -1,0 +1,21 @@
+# Peer comparison (issue 6): the workbench against LAMMPS on the same scene. See bench/peers/README.md.
+add_executable(peers_export peers_export.cpp)
+target_link_libraries(peers_export PRIVATE elaston_engine elaston_warnings)
+
+# Contacts import from LAMMPS dumps, two-sample KS distances, and a fallback fit with the stats library
+# (used only when the `elaston` program is not built).
+add_executable(peers_compare peers_compare.cpp)
+target_link_libraries(peers_compare PRIVATE elaston_stats elaston_warnings)
+
+# The whole chain on a tiny scene (L = 5, p R/Kn = 1e-3, one seed): both codes must converge under the
+# same stopping rule and the KS distance between their force distributions must be finite. Skipped
+# (exit 77) when LAMMPS's `lmp` is not installed (Debian package lammps).
+if(ELASTON_BUILD_TESTS)
+  find_program(ELASTON_PYTHON3 python3)
+  if(ELASTON_PYTHON3)
+    add_test(NAME bench.peers.smoke
+             COMMAND ${ELASTON_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/run_peers.py --build ${PROJECT_BINARY_DIR}
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/smoke --smoke)
+    set_tests_properties(bench.peers.smoke PROPERTIES LABELS "slow;peers" SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endif()
+endif()
