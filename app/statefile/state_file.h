@@ -1,6 +1,10 @@
 // The full state of one sample in an HDF5 file (samples/<id>/state.h5): everything a run needs to
 // continue bit for bit (`elaston run --from state.h5`), plus what a reader needs to know where it came
 // from. The layout is documented in docs/state_h5.md and read back by h5py.
+//
+// Threads: Debian's HDF5 is the serial (not thread-safe) build, and VTK loads the same library into the
+// process. Call these functions from one thread only (the pipeline's I/O thread). They serialise among
+// themselves, but cannot guard HDF5 calls made by other code in the process at the same time.
 #pragma once
 
 #include <cstdint>
@@ -18,8 +22,16 @@ struct PipelineError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Root attributes of a state file: format = kStateFormatName, format_version = kStateFormatVersion.
+/// A reader refuses another format and any newer version.
+inline constexpr const char* kStateFormatName = "elaston-state";
+inline constexpr int kStateFormatVersion = 1;
+
+/// ELASTON_VERSION of this build: the root attribute program_version of every file it writes.
+const char* stateFileProgramVersion();
+
 struct StateFileMeta {
-  std::string programVersion;  ///< ELASTON_VERSION of the writer
+  std::string programVersion;  ///< ELASTON_VERSION of the writer (empty when writing: this build's)
   std::string experimentJson;  ///< the complete experiment (every parameter) as JSON text
   std::string sampleId;        ///< e.g. "p03_s05"
   double pressure = 0;         ///< the sample's target pressure
@@ -28,7 +40,8 @@ struct StateFileMeta {
 };
 
 /// Writes atomically: `path + ".tmp"` then rename. Throws PipelineError naming the path on failure;
-/// an existing file at `path` is then left as it was.
+/// an existing file at `path` is then left as it was (and the temporary file is removed). A state that
+/// could not be read back (inconsistent array sizes, indices out of range) is refused before writing.
 void writeStateFile(const std::string& path, const State& state, const StateFileMeta& meta);
 
 struct LoadedState {
@@ -41,7 +54,8 @@ struct LoadedState {
 /// load exactly.
 LoadedState readStateFile(const std::string& path);
 
-/// A simulation continuing from a loaded state, bit for bit.
+/// A simulation continuing from a loaded state, bit for bit. Throws PipelineError for a state that
+/// is inconsistent or has an invalid parameter.
 std::unique_ptr<Simulation> simulationFromState(const State& state);
 
 }  // namespace elaston::pipeline
