@@ -1,0 +1,26 @@
+# State-file tests (label "app"):
+#   test_state_roundtrip  every field bit for bit (frictionless and frictional), a loaded run continuing
+#                         bit for bit, the guard on the engine structs' sizes and field counts, and h5py
+#                         reading a written file as docs/state_h5.md shows (skipped when no python3 with
+#                         h5py is found: apt-get install python3-h5py python3-numpy)
+#   test_state_errors     bad files refused with a message naming the problem; failed writes leave the
+#                         old file as it was
+if(NOT TARGET elaston_statefile)
+  return()
+endif()
+
+function(elaston_statefile_test name)
+  add_executable(${name} ${name}.cpp)
+  # HDF5 directly as well: the tests damage files on purpose (remove a dataset, resize one, rewrite an
+  # attribute) to check that the reader refuses them.
+  target_link_libraries(${name} PRIVATE elaston_statefile elaston_warnings GTest::gtest_main
+                                        hdf5::hdf5_cpp hdf5::hdf5)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    ELASTON_STATE_DOC="${PROJECT_SOURCE_DIR}/docs/state_h5.md"
+    ELASTON_H5PY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/read_state_h5py.py")
+  gtest_discover_tests(${name} PROPERTIES LABELS "app" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+elaston_statefile_test(test_state_roundtrip)
+elaston_statefile_test(test_state_errors)
