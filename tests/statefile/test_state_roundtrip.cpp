@@ -295,8 +295,8 @@ TEST(StateFileH5py, DocumentedExampleReadsPositionsAndRadii) {
                 snap->radii[0], snap->positions[last].x, snap->positions[last].y, snap->positions[last].z,
                 snap->radii[last]);
   const std::string log = dir.path("h5py.log");
-  const std::string cmd =
-      py + " " ELASTON_H5PY_SCRIPT " '" + path + "' " ELASTON_STATE_DOC + args + " > '" + log + "' 2>&1";
+  const std::string cmd = py + " '" ELASTON_H5PY_SCRIPT "' '" + path + "' '" ELASTON_STATE_DOC "'" + args +
+                          " > '" + log + "' 2>&1";
   const int rc = std::system(cmd.c_str());
   const std::vector<char> out = test::fileBytes(log);
   ASSERT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 0) << cmd << "\n" << std::string(out.begin(), out.end());
