@@ -66,7 +66,8 @@ const char* kAnalyzeHelp =
     "recognised by name (case-insensitive; others are ignored):\n"
     "  force     normal contact force F (>= 0)\n"
     "  energy    elastic energy of the contact (>= 0); if missing, E = F^2 / (2 Kn) (needs --kn)\n"
-    "  overlap   normal overlap; with --kn and no energy/force columns, E = Kn overlap^2 / 2, F = Kn overlap\n"
+    "  overlap   normal overlap; with --kn and no energy/force columns, E = Kn overlap^2 / 2, F = Kn "
+    "overlap\n"
     "  id1, id2  the two bodies; a negative id is a wall (left out unless --include-walls)\n"
     "At least one of force, energy, overlap is needed.\n"
     "  --kn VALUE        contact stiffness Kn (> 0): needed for force fits and conversions\n"
@@ -111,13 +112,14 @@ class ProgressPrinter {
     if (quiet_) return;
     if (tty_) {
       const int width = 30;
-      const double frac = p.total ? static_cast<double>(p.done + p.failed) / static_cast<double>(p.total) : 1.0;
+      const double frac =
+          p.total ? static_cast<double>(p.done + p.failed) / static_cast<double>(p.total) : 1.0;
       const int fill = static_cast<int>(frac * width);
       err_ << "\r[" << std::string(static_cast<std::size_t>(fill), '#')
            << std::string(static_cast<std::size_t>(width - fill), '.') << "] " << (p.done + p.failed) << "/"
-           << p.total << " samples, " << p.running << " running, elapsed " << duration(p.elapsedSeconds) << ", ETA "
-           << duration(p.etaSeconds) << (p.failed ? ", " + std::to_string(p.failed) + " failed" : "") << "   "
-           << std::flush;
+           << p.total << " samples, " << p.running << " running, elapsed " << duration(p.elapsedSeconds)
+           << ", ETA " << duration(p.etaSeconds)
+           << (p.failed ? ", " + std::to_string(p.failed) + " failed" : "") << "   " << std::flush;
       if (p.done + p.failed == p.total) err_ << "\n";
     } else if (!p.lastFinished.empty() || p.done + p.failed == p.skipped) {
       if (p.lastFinished.empty() && printedStart_) return;
@@ -145,38 +147,44 @@ std::string analysisJson(const ContactAnalysis& c, const std::string& source) {
     << "  \"source\": \"" << source << "\",\n  \"contacts\": " << c.fits.contacts
     << ",\n  \"dropped_zero_energies\": " << c.fits.droppedZeroEnergies << ",\n  \"kn\": " << num(c.kn)
     << ",\n  \"mean_energy\": " << num(c.fits.meanEnergy) << ",\n  \"be\": {\"beta\": " << num(be.beta)
-    << ", \"beta_err\": " << num(be.betaError) << ", \"mu\": " << num(be.mu) << ", \"mu_err\": " << num(be.muError)
-    << ", \"at_boundary\": " << (be.atBoundary ? "true" : "false") << ", \"mu_lower95\": " << num(be.muLowerLimit95)
-    << "},\n  \"mb\": {\"beta\": " << num(mb.beta) << ", \"beta_err\": " << num(mb.betaError) << "},\n"
+    << ", \"beta_err\": " << num(be.betaError) << ", \"mu\": " << num(be.mu)
+    << ", \"mu_err\": " << num(be.muError) << ", \"at_boundary\": " << (be.atBoundary ? "true" : "false")
+    << ", \"mu_lower95\": " << num(be.muLowerLimit95) << "},\n  \"mb\": {\"beta\": " << num(mb.beta)
+    << ", \"beta_err\": " << num(mb.betaError) << "},\n"
     << "  \"best_energy_law_aicc\": \"" << stats::toString(c.fits.ml.bestByAicc) << "\",\n"
     << "  \"best_force_law_aicc\": \""
     << (c.extras.forceLaws.ok ? stats::toString(c.extras.forceLaws.bestByAicc) : "") << "\"\n}\n";
   return s.str();
 }
 
-void writeAnalysisReport(const std::string& dir, const ContactAnalysis& c, const std::vector<NamedFigure>& figures,
-                         const std::vector<std::string>& notes, const std::string& source) {
-  std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>elaston analyze: " +
-                  source + "</title><style>body{font-family:sans-serif;max-width:1100px;margin:2em auto}"
-                           "img{max-width:100%}</style></head><body>\n<h1>Contact statistics of " +
-                  source + "</h1>\n";
+void writeAnalysisReport(const std::string& dir, const ContactAnalysis& c,
+                         const std::vector<NamedFigure>& figures, const std::vector<std::string>& notes,
+                         const std::string& source) {
+  std::string h =
+      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>elaston analyze: " + source +
+      "</title><style>body{font-family:sans-serif;max-width:1100px;margin:2em auto}"
+      "img{max-width:100%}</style></head><body>\n<h1>Contact statistics of " +
+      source + "</h1>\n";
   h += "<p>" + std::to_string(c.fits.contacts) + " contacts with E &gt; 0 (" +
        std::to_string(c.fits.droppedZeroEnergies) + " with E = 0 left out), Kn = " + brief(c.kn) + ".</p>\n";
   h += "<p><b>Energies:</b> " + c.fits.ml.summary + "</p>\n";
   if (c.extras.forceLaws.ok) h += "<p><b>Forces:</b> " + c.extras.forceLaws.verdict + "</p>\n";
   const auto& L = c.fits.letterBe.forceFit;
-  h += "<p>The letter's procedure (least squares on the force histogram): beta = " + brief(L.beta) + " &plusmn; " +
-       brief(L.betaError) + ", mu = " + brief(L.mu) + " &plusmn; " + brief(L.muError) +
-       ", R<sup>2</sup> = " + brief(L.rSquared) + " (the letter: 5.13 &plusmn; 0.12, &minus;0.0056 &plusmn; 0.0009, 0.999). "
+  h += "<p>The letter's procedure (least squares on the force histogram): beta = " + brief(L.beta) +
+       " &plusmn; " + brief(L.betaError) + ", mu = " + brief(L.mu) + " &plusmn; " + brief(L.muError) +
+       ", R<sup>2</sup> = " + brief(L.rSquared) +
+       " (the letter: 5.13 &plusmn; 0.12, &minus;0.0056 &plusmn; 0.0009, 0.999). "
        "Every fit is in <code>fits.csv</code>.</p>\n";
-  for (auto& f : figures) h += "<figure><img src=\"figures/" + f.name + ".png\"><figcaption>" + f.spec.title +
-                               "</figcaption></figure>\n";
+  for (auto& f : figures)
+    h += "<figure><img src=\"figures/" + f.name + ".png\"><figcaption>" + f.spec.title +
+         "</figcaption></figure>\n";
   for (auto& n : notes) h += "<p>Note: " + n + "</p>\n";
   h += "</body></html>\n";
   writeFileAtomic(dir + "/report.html", h);
 }
 
-int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::ostream& out, std::ostream& err) {
+int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::ostream& out,
+                   std::ostream& err) {
   std::string input, outDir;
   double kn = std::nan("");
   bool walls = false;
@@ -210,22 +218,22 @@ int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::o
       throw PipelineError("elaston analyze: one CONTACTS.csv only (got '" + input + "' and '" + o + "')");
     }
   }
-  if (input.empty()) throw PipelineError("elaston analyze: no CONTACTS.csv given (see elaston analyze --help)");
+  if (input.empty())
+    throw PipelineError("elaston analyze: no CONTACTS.csv given (see elaston analyze --help)");
   if (outDir.empty()) throw PipelineError("elaston analyze: --out DIR is required");
   const CsvTable t = parseCsv(readFile(input), input);
   const int cf = t.column("force"), ce = t.column("energy"), co = t.column("overlap"), c1 = t.column("id1"),
             c2 = t.column("id2");
   if (cf < 0 && ce < 0 && co < 0)
-    throw PipelineError(input + ": no column named force, energy or overlap (header: " +
-                        [&] {
-                          std::string h;
-                          for (auto& c : t.header) h += (h.empty() ? "" : ",") + c;
-                          return h;
-                        }() +
-                        ")");
+    throw PipelineError(input + ": no column named force, energy or overlap (header: " + [&] {
+      std::string h;
+      for (auto& c : t.header) h += (h.empty() ? "" : ",") + c;
+      return h;
+    }() + ")");
   const bool haveKn = std::isfinite(kn);
   if (ce < 0 && !haveKn)
-    throw PipelineError(input + ": without an energy column the energies come from E = F^2 / (2 Kn): give --kn");
+    throw PipelineError(input +
+                        ": without an energy column the energies come from E = F^2 / (2 Kn): give --kn");
   std::vector<double> energies, forces;
   std::size_t wallsLeft = 0;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
@@ -257,18 +265,21 @@ int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::o
     // Forces cannot be related to energies without Kn; fit the energies only.
     forces.clear();
     kn = 1.0;
-    err << "note: no --kn: the force laws are fitted on F = sqrt(2 E) (Kn = 1); give --kn for forces in your units\n";
+    err << "note: no --kn: the force laws are fitted on F = sqrt(2 E) (Kn = 1); give --kn for forces in your "
+           "units\n";
   }
   const ContactAnalysis c = analyseContacts(energies, forces, kn, static_cast<int>(boot), 1);
   makeDirectories(outDir);
-  writeFileAtomic(outDir + "/fits.csv", fitsCsvHeader() + fitsCsvRows(std::nan(""), std::nan(""), c.fits, c.extras));
+  writeFileAtomic(outDir + "/fits.csv",
+                  fitsCsvHeader() + fitsCsvRows(std::nan(""), std::nan(""), c.fits, c.extras));
   writeFileAtomic(outDir + "/analysis.json", analysisJson(c, input));
   const auto figs = contactFigures(c, 1000, 720, "");
   const auto notes = writeFigures(outDir, figs, sv.figures);
   writeAnalysisReport(outDir, c, sv.figures ? figs : std::vector<NamedFigure>{}, notes, input);
   for (auto& n : notes) err << "note: " << n << "\n";
   const auto& be = c.fits.ml.boseEinstein;
-  out << c.fits.contacts << " contacts" << (wallsLeft ? " (" + std::to_string(wallsLeft) + " wall contacts left out)" : "")
+  out << c.fits.contacts << " contacts"
+      << (wallsLeft ? " (" + std::to_string(wallsLeft) + " wall contacts left out)" : "")
       << ": BE beta = " << brief(be.beta) << " +- " << brief(be.betaError) << ", mu = " << brief(be.mu)
       << (be.atBoundary ? " (at its bound 0-)" : " +- " + brief(be.muError))
       << "; preferred energy law by AICc: " << stats::toString(c.fits.ml.bestByAicc) << "\n"
@@ -277,8 +288,8 @@ int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::o
 }
 
 // ---- run ------------------------------------------------------------------------------------------------
-void forceNetworkImage(const Experiment& e, const std::string& dir, const SweepResult& sweep, const Services& sv,
-                       std::vector<std::string>& images, std::ostream& err) {
+void forceNetworkImage(const Experiment& e, const std::string& dir, const SweepResult& sweep,
+                       const Services& sv, std::vector<std::string>& images, std::ostream& err) {
   if (!e.outputs.image3d) return;
   if (!sv.forceNetworkImage) {
     err << "note: no 3D image (this build has no force-network renderer)\n";
@@ -331,16 +342,16 @@ int finishStudy(const Experiment& e, const std::string& dir, const SweepResult& 
   const auto res = writeStudyOutputs(e, dir, sweep, a, sv.figures, images);
   for (auto& n : res.notes) err << "note: " << n << "\n";
   std::size_t conv = a.used.size();
-  out << sweep.records.size() << " samples (" << sweep.ran << " run now, " << sweep.skipped << " read back), " << conv
-      << " at static equilibrium\n";
+  out << sweep.records.size() << " samples (" << sweep.ran << " run now, " << sweep.skipped << " read back), "
+      << conv << " at static equilibrium\n";
   for (std::size_t i = 0; i < a.ensemble.pressures.size(); ++i) {
     const auto& p = a.ensemble.pressures[i];
     const auto& be = p.pooled.ml.boseEinstein;
     out << "  p = " << std::setw(8) << brief(p.pressure) << ": beta = " << brief(be.beta) << " +- "
         << brief(be.betaError) << ", mu = " << brief(be.mu)
         << (be.atBoundary ? " (at its bound 0-)" : " +- " + brief(be.muError))
-        << ", <E> = " << brief(p.pooled.meanEnergy) << ", preferred energy law: " << stats::toString(p.pooled.ml.bestByAicc)
-        << "\n";
+        << ", <E> = " << brief(p.pooled.meanEnergy)
+        << ", preferred energy law: " << stats::toString(p.pooled.ml.bestByAicc) << "\n";
   }
   out << "wrote " << dir << "/report.html, summary.csv, fits.csv\n";
   return sweep.failed > 0 ? 1 : 0;
@@ -390,13 +401,15 @@ int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostr
 
   if (!from.empty()) {
     if (!file.empty() || !presetName.empty())
-      throw PipelineError("elaston run --from: the experiment comes from the state file; no FILE or --preset");
+      throw PipelineError(
+          "elaston run --from: the experiment comes from the state file; no FILE or --preset");
     LoadedState loaded = readStateFile(from);
     Experiment e = parseExperiment(loaded.meta.experimentJson, Experiment{}, from + " (its experiment)");
     for (auto& s : sets) {
       const std::string key = s.substr(0, s.find('='));
       if (key.rfind("tolerances.", 0) != 0 && key.rfind("outputs.", 0) != 0)
-        throw PipelineError("--set " + s + ": with --from only tolerances.* and outputs.* can change (the state "
+        throw PipelineError("--set " + s +
+                            ": with --from only tolerances.* and outputs.* can change (the state "
                             "fixes the rest)");
       applySetting(e, s);
     }
@@ -424,8 +437,9 @@ int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostr
     sweep.records.push_back(r);
     sweep.ran = 1;
     if (rr.status == RunStatus::BlewUp) sweep.errors.push_back(task.id + ": " + rr.message);
-    out << task.id << ": " << r.status << " after " << r.steps << " more steps (step " << session.simulation().state().step
-        << "), state hash " << std::hex << r.stateHash << std::dec << "\n";
+    out << task.id << ": " << r.status << " after " << r.steps << " more steps (step "
+        << session.simulation().state().step << "), state hash " << std::hex << r.stateHash << std::dec
+        << "\n";
     return finishStudy(e, outDir, sweep, sv, out, err);
   }
 
@@ -438,17 +452,18 @@ int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostr
   so.cancel = &g_cancel;
   so.progress = [&](const SweepProgress& p) { printer(p); };
   if (!quiet)
-    err << "elaston " ELASTON_VERSION ": experiment '" << e.name << "', " << e.pressures().size() << " pressures x "
-        << e.sweep.samples << " samples -> " << outDir << "\n";
+    err << "elaston " ELASTON_VERSION ": experiment '" << e.name << "', " << e.pressures().size()
+        << " pressures x " << e.sweep.samples << " samples -> " << outDir << "\n";
   const SweepResult sweep = runSweep(e, outDir, so);
   return finishStudy(e, outDir, sweep, sv, out, err);
 }
 
 int keysCommand(std::ostream& out) {
-  out << "Experiment keys (JSON: nested objects, e.g. {\"material\": {\"kn\": 1e4}}; --set material.kn=1e4):\n\n";
+  out << "Experiment keys (JSON: nested objects, e.g. {\"material\": {\"kn\": 1e4}}; --set "
+         "material.kn=1e4):\n\n";
   for (auto& k : experimentKeys())
-    out << "  " << std::left << std::setw(34) << k.key << std::setw(9) << k.type << " default " << std::setw(12)
-        << k.defaultValue << " accepted " << k.range << "\n      " << k.doc << "\n";
+    out << "  " << std::left << std::setw(34) << k.key << std::setw(9) << k.type << " default "
+        << std::setw(12) << k.defaultValue << " accepted " << k.range << "\n      " << k.doc << "\n";
   return 0;
 }
 }  // namespace
@@ -471,7 +486,8 @@ std::string usage() {
          "       elaston --version\n";
 }
 
-int runCommand(const std::vector<std::string>& args, const Services& services, std::ostream& out, std::ostream& err) {
+int runCommand(const std::vector<std::string>& args, const Services& services, std::ostream& out,
+               std::ostream& err) {
   try {
     if (args.empty() || args[0] == "help" || args[0] == "--help" || args[0] == "-h") {
       out << usage();

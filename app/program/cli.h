@@ -22,7 +22,8 @@ struct Services {
 
 /// Runs the command in args (args[0] is the command: "run", "analyze", "keys", "help"). Messages go to
 /// out/err; returns the exit status (0 success, 1 bad input or failure, 130 interrupted).
-int runCommand(const std::vector<std::string>& args, const Services& services, std::ostream& out, std::ostream& err);
+int runCommand(const std::vector<std::string>& args, const Services& services, std::ostream& out,
+               std::ostream& err);
 
 /// The top-level usage text.
 std::string usage();

@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
                 << elaston::cli::usage();
       return 1;
     }
-    return elaston::window::runWorkbench(argc, argv, std::vector<std::string>(args.begin() + (args.empty() ? 0 : 1), args.end()));
+    return elaston::window::runWorkbench(
+        argc, argv, std::vector<std::string>(args.begin() + (args.empty() ? 0 : 1), args.end()));
 #else
     std::cerr << "elaston: this build has no window\n\n" << elaston::cli::usage();
     return args.empty() ? 0 : 1;

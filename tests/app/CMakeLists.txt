@@ -1,0 +1,14 @@
+# Pipeline and command-line tests (label "app"). test_cli drives the real `elaston` binary (path passed in
+# ELASTON_BIN), so the figures come from the real renderer; the rest run in-process.
+function(elaston_app_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE elaston_pipeline elaston_cli Qt6::Gui elaston_warnings GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE ELASTON_BIN="$<TARGET_FILE:elaston>")
+  add_dependencies(${name} elaston)
+  gtest_discover_tests(${name} PROPERTIES LABELS "app" DISCOVERY_TIMEOUT 60 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endfunction()
+
+elaston_app_test(test_experiment)
+elaston_app_test(test_sweep)
+elaston_app_test(test_cli)

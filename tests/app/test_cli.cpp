@@ -1,0 +1,260 @@
+// The `elaston` binary end to end: the quick preset writes every output; bad input gives a non-zero exit
+// and names the key; --from continues bit for bit; Ctrl-C leaves only complete files and resumes.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <QColor>
+#include <QImage>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+#include <thread>
+
+#include "app_test_support.h"
+#include "pipeline/files.h"
+
+using namespace elaston::pipeline;
+using elaston::testing::TempDir;
+namespace fs = std::filesystem;
+
+namespace {
+struct Result {
+  int status = -1;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(ELASTON_BIN) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  const int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  return r;
+}
+
+std::size_t distinctColours(const QImage& img) {
+  std::set<QRgb> c;
+  for (int y = 0; y < img.height(); y += 3)
+    for (int x = 0; x < img.width(); x += 3) c.insert(img.pixel(x, y));
+  return c.size();
+}
+}  // namespace
+
+TEST(Cli, QuickPresetWritesEveryOutput) {
+  TempDir d("quick");
+  const Result r = run("run --preset quick --out " + d.path + " --jobs 2");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"experiment.json", "summary.csv", "fits.csv", "report.html"})
+    EXPECT_TRUE(fileExists(d / f)) << f;
+  const CsvTable summary = parseCsv(readFile(d / "summary.csv"), "summary.csv");
+  ASSERT_EQ(summary.rows.size(), 6u);  // 3 pressures x 2 samples
+  for (const char* col : {"pressure",         "seed",         "spheres",          "contacts",     "steps",
+                          "wall_seconds",     "converged",    "unbalanced_force", "stress_error", "volume",
+                          "packing_fraction", "coordination", "work_W",           "mean_energy",  "be_beta",
+                          "be_beta_err",      "be_mu",        "mb_beta",          "be_aicc",      "mb_aicc"})
+    EXPECT_GE(summary.column(col), 0) << col;
+  for (auto& row : summary.rows) {
+    EXPECT_EQ(row[static_cast<std::size_t>(summary.column("converged"))], "1");
+    const std::string id = row[0];
+    for (const char* f : {"elastons.csv", "state.h5", "result.json"})
+      EXPECT_TRUE(fileExists(d / ("samples/" + id + "/" + f))) << id << "/" << f;
+    const CsvTable el = parseCsv(readFile(d / ("samples/" + id + "/elastons.csv")), "elastons.csv");
+    EXPECT_GT(el.rows.size(), 100u);
+    EXPECT_GE(el.column("energy"), 0);
+  }
+  const CsvTable fits = parseCsv(readFile(d / "fits.csv"), "fits.csv");
+  std::set<std::string> models;
+  std::size_t finite = 0;
+  for (auto& row : fits.rows) {
+    models.insert(row[static_cast<std::size_t>(fits.column("model"))]);
+    if (row[static_cast<std::size_t>(fits.column("ok"))] != "1") continue;
+    const double v = std::stod(row[static_cast<std::size_t>(fits.column("value1"))]);
+    EXPECT_TRUE(std::isfinite(v)) << row[2] << " " << row[3];
+    ++finite;
+  }
+  EXPECT_GE(finite, 3u * 8u);
+  for (const char* m : {"BoseEinstein", "MaxwellBoltzmann", "Gamma", "Radjai", "QModel", "MuethJaegerNagel",
+                        "StretchedExponentialTail"})
+    EXPECT_TRUE(models.count(m)) << m;
+  const std::vector<std::string> figures = {"force_linlin",  "force_linlog",          "force_loglog",
+                                            "energy_linlin", "energy_loglog",         "energy_pressures",
+                                            "beta_vs_work",  "energy_vs_inverse_beta"};
+  for (const auto& f : figures) {
+    EXPECT_TRUE(fileExists(d / ("histograms/" + f + ".csv"))) << f;
+    QImage img(QString::fromStdString(d / ("figures/" + f + ".png")));
+    ASSERT_FALSE(img.isNull()) << f;
+    EXPECT_EQ(img.width(), 1000) << f;
+    EXPECT_EQ(img.height(), 720) << f;
+    EXPECT_GT(distinctColours(img), 4u) << f;
+    EXPECT_TRUE(fileExists(d / ("figures/" + f + ".svg"))) << f;
+  }
+  const std::string html = readFile(d / "report.html");
+  EXPECT_NE(html.find("5.13"), std::string::npos);
+  EXPECT_NE(html.find("figures/force_linlin.png"), std::string::npos);
+  EXPECT_NE(html.find("Model comparison"), std::string::npos);
+
+  // Running again resumes: nothing to run, same results.
+  const std::string before = readFile(d / "fits.csv");
+  const Result again = run("run --preset quick --out " + d.path + " --jobs 2");
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_NE(again.output.find("0 run now, 6 read back"), std::string::npos) << again.output;
+  EXPECT_EQ(readFile(d / "fits.csv"), before);
+}
+
+TEST(Cli, BadExperimentFilesAreRefusedWithTheKey) {
+  TempDir d("bad");
+  struct Case {
+    const char* json;
+    const char* expect;
+  } cases[] = {{R"({"material": {"stiffness": 1e4}})", "material.stiffness"},
+               {R"({"sample": {"keep": "most"}})", "sample.keep"},
+               {R"({"sample": {"keep": 0}})", "sample.keep"},
+               {R"({"sweep": {"samples": -1}})", "sweep.samples"}};
+  for (auto& c : cases) {
+    writeFileAtomic(d / "exp.json", c.json);
+    const Result r = run("run " + (d / "exp.json") + " --out " + (d / "out"));
+    EXPECT_NE(r.status, 0) << c.json;
+    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.json << "\n" << r.output;
+    EXPECT_NE(r.output.find("exp.json"), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(d / "out")) << "a refused experiment writes nothing";
+  Result r = run("run --preset quick --out " + (d / "o") + " --set material.kn=-5");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("material.kn"), std::string::npos) << r.output;
+  r = run("run --preset quick --out " + (d / "o") + " --jobs 0");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("[1, 256]"), std::string::npos) << r.output;
+  r = run("run --preset quick");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;
+  r = run("run --bogus --out x");
+  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(run("run --help").status, 0);
+  EXPECT_EQ(run("analyze --help").status, 0);
+  EXPECT_EQ(run("--help").status, 0);
+  EXPECT_NE(run("frobnicate").status, 0);
+  const Result keys = run("keys");
+  EXPECT_EQ(keys.status, 0);
+  EXPECT_NE(keys.output.find("tolerances.unbalancedForce"), std::string::npos);
+}
+
+TEST(Cli, FromStateContinuesBitForBit) {
+  TempDir d("from");
+  const std::string small =
+      " --set sample.lx=5 --set sample.ly=5 --set sample.lz=5 --set sweep.pressures=[50] "
+      "--set sweep.samples=1 --set outputs.bootstrapReplicas=0 --set outputs.figures=false";
+  Result r =
+      run("run --preset paper" + small + " --set tolerances.maxSteps=1000 --out " + (d / "cut") + " --quiet");
+  ASSERT_NE(r.status, 0) << "a run stopped at its step limit is not a success";  // no converged sample
+  ASSERT_TRUE(fileExists(d / "cut/samples/p00_s00/state.h5")) << r.output;
+  r = run("run --from " + (d / "cut/samples/p00_s00/state.h5") + " --set tolerances.maxSteps=2000000 --out " +
+          (d / "cont") + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = run("run --preset paper" + small + " --out " + (d / "straight") + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(readFile(d / "cont/samples/p00_s00/elastons.csv"),
+            readFile(d / "straight/samples/p00_s00/elastons.csv"));
+  // Only tolerances and outputs may change on a continued state.
+  r = run("run --from " + (d / "cut/samples/p00_s00/state.h5") + " --set material.kn=5 --out " + (d / "x"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("tolerances"), std::string::npos) << r.output;
+}
+
+TEST(Cli, CorruptOrForeignStateFileIsRefused) {
+  TempDir d("corrupt");
+  writeFileAtomic(d / "junk.h5", std::string(4096, '\x5a'));
+  Result r = run("run --from " + (d / "junk.h5") + " --out " + (d / "o"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("junk.h5"), std::string::npos) << r.output;
+  r = run("run --from " + (d / "missing.h5") + " --out " + (d / "o"));
+  EXPECT_NE(r.status, 0);
+}
+
+TEST(Cli, AnalyzeReadsContactsFromAnywhere) {
+  TempDir d("analyze");
+  const Result q = run("run --preset quick --set outputs.figures=false --out " + (d / "q") + " --quiet");
+  ASSERT_EQ(q.status, 0) << q.output;
+  const std::string contacts = d / "q/samples/p02_s00/elastons.csv";
+  Result r = run("analyze " + contacts + " --kn 1e4 --bootstrap 0 --out " + (d / "a"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("wall contacts left out"), std::string::npos) << r.output;
+  const CsvTable fits = parseCsv(readFile(d / "a/fits.csv"), "fits.csv");
+  EXPECT_GT(fits.rows.size(), 8u);
+  EXPECT_TRUE(fileExists(d / "a/analysis.json"));
+  EXPECT_TRUE(fileExists(d / "a/figures/force_linlin.png"));
+  // A force-only file from another code (LAMMPS-like) with --kn.
+  std::string text = "# from elsewhere\nid1,id2,force\n";
+  const CsvTable el = parseCsv(readFile(contacts), "el");
+  for (auto& row : el.rows)
+    text += row[0] + "," + row[1] + "," + row[static_cast<std::size_t>(el.column("force"))] + "\n";
+  writeFileAtomic(d / "forces.csv", text);
+  r = run("analyze " + (d / "forces.csv") + " --kn 1e4 --bootstrap 0 --out " + (d / "b"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  // Bad input: no usable column; a negative force (row named); energies needed without --kn.
+  writeFileAtomic(d / "bad1.csv", "x,y\n1,2\n");
+  r = run("analyze " + (d / "bad1.csv") + " --kn 1e4 --out " + (d / "c"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("force, energy or overlap"), std::string::npos) << r.output;
+  writeFileAtomic(d / "bad2.csv", "force\n1\n-2\n");
+  r = run("analyze " + (d / "bad2.csv") + " --kn 1e4 --out " + (d / "c"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("row 2"), std::string::npos) << r.output;
+  r = run("analyze " + (d / "forces.csv") + " --out " + (d / "c"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("--kn"), std::string::npos) << r.output;
+  r = run("analyze " + (d / "forces.csv") + " --kn -1 --out " + (d / "c"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("(0, inf)"), std::string::npos) << r.output;
+}
+
+TEST(Cli, CtrlCLeavesOnlyCompleteFilesAndResumes) {
+  TempDir d("sigint");
+  const std::string args =
+      "run --preset paper --set sample.lx=6 --set sample.ly=6 --set sample.lz=6 "
+      "--set sweep.pressures=[20,40] --set sweep.samples=4 --set outputs.bootstrapReplicas=0 "
+      "--set outputs.figures=false --jobs 2 --quiet --out " +
+      d.path;
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c",
+            (std::string("exec ") + ELASTON_BIN + " " + args + " >/dev/null 2>&1").c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait for the first finished sample, then interrupt.
+  const auto t0 = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
+    if (fileExists(d / "samples/p00_s00/result.json") || fileExists(d / "samples/p00_s01/result.json")) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(pid, SIGINT);
+  int st = 0;
+  ::waitpid(pid, &st, 0);
+  ASSERT_TRUE(WIFEXITED(st));
+  const int code = WEXITSTATUS(st);
+  std::size_t complete = 0;
+  for (auto& s : fs::directory_iterator(d / "samples")) {
+    const bool done = fs::exists(s.path() / "result.json");
+    complete += done;
+    for (auto& f : fs::directory_iterator(s.path())) EXPECT_NE(f.path().extension(), ".tmp") << f.path();
+  }
+  if (code == 130) {
+    EXPECT_LT(complete, 8u);
+    EXPECT_FALSE(fileExists(d / "summary.csv")) << "an interrupted sweep writes no summary";
+  } else {
+    EXPECT_EQ(code, 0) << "finished before the interrupt arrived";
+  }
+  const Result r = run(args);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const CsvTable summary = parseCsv(readFile(d / "summary.csv"), "summary.csv");
+  EXPECT_EQ(summary.rows.size(), 8u);
+}

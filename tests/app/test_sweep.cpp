@@ -1,0 +1,183 @@
+// Sweeps: parallel runs give the same results as serial ones, an interrupted sweep resumes to the same
+// results, a saved sample continues bit for bit, and files are never half-written.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "app_test_support.h"
+#include "pipeline/analysis.h"
+#include "pipeline/files.h"
+#include "pipeline/outputs.h"
+#include "pipeline/sweep.h"
+#include "statefile/state_file.h"
+
+using namespace elaston;
+using namespace elaston::pipeline;
+using elaston::testing::smallExperiment;
+using elaston::testing::TempDir;
+
+namespace {
+/// summary.csv without the timing column.
+std::string summaryWithoutTiming(const std::string& dir) {
+  const CsvTable t = parseCsv(readFile(dir + "/summary.csv"), "summary.csv");
+  const int w = t.column("wall_seconds");
+  EXPECT_GE(w, 0);
+  std::string s;
+  for (auto& row : t.rows) {
+    for (std::size_t i = 0; i < row.size(); ++i)
+      if (static_cast<int>(i) != w) s += row[i] + ",";
+    s += "\n";
+  }
+  return s;
+}
+
+void finish(const Experiment& e, const std::string& dir, const SweepResult& r) {
+  const StudyAnalysis a = analyseStudy(e, r.records);
+  writeStudyOutputs(e, dir, r, a, nullptr);
+}
+}  // namespace
+
+TEST(Sweep, OneAndTwoJobsGiveIdenticalSummaries) {
+  const Experiment e = smallExperiment();
+  TempDir d1("jobs1"), d2("jobs2");
+  SweepOptions o1, o2;
+  o1.jobs = 1;
+  o2.jobs = 2;
+  const SweepResult r1 = runSweep(e, d1.path, o1);
+  const SweepResult r2 = runSweep(e, d2.path, o2);
+  ASSERT_EQ(r1.records.size(), 4u);
+  ASSERT_EQ(r2.records.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_TRUE(r1.records[i].converged) << r1.records[i].task.id << " " << r1.records[i].message;
+    EXPECT_EQ(r1.records[i].stateHash, r2.records[i].stateHash) << r1.records[i].task.id;
+  }
+  finish(e, d1.path, r1);
+  finish(e, d2.path, r2);
+  EXPECT_EQ(summaryWithoutTiming(d1.path), summaryWithoutTiming(d2.path));
+  EXPECT_EQ(readFile(d1 / "fits.csv"), readFile(d2 / "fits.csv"));
+}
+
+TEST(Sweep, SameLatticeAtEveryPressure) {
+  const auto tasks = planSweep(smallExperiment());
+  ASSERT_EQ(tasks.size(), 4u);
+  EXPECT_EQ(tasks[0].seed, tasks[2].seed);  // sample 0 at both pressures
+  EXPECT_NE(tasks[0].seed, tasks[1].seed);
+  EXPECT_EQ(tasks[3].id, "p01_s01");
+}
+
+TEST(Sweep, InterruptedSweepResumesToTheSameResults) {
+  Experiment e = smallExperiment();
+  e.sweep.samples = 3;
+  TempDir full("full"), cut("cut");
+  SweepOptions o;
+  o.jobs = 2;
+  const SweepResult ref = runSweep(e, full.path, o);
+  finish(e, full.path, ref);
+
+  std::atomic<bool> cancel{false};
+  SweepOptions oc = o;
+  oc.cancel = &cancel;
+  oc.progress = [&](const SweepProgress& p) {
+    if (p.done >= 2) cancel = true;
+  };
+  const SweepResult part = runSweep(e, cut.path, oc);
+  EXPECT_TRUE(part.cancelled);
+  EXPECT_LT(part.records.size(), 6u);
+  EXPECT_GE(part.records.size(), 2u);
+  // Only complete samples are on disk: every sample directory has its result.json, no temporaries.
+  std::size_t complete = 0;
+  for (auto& d : std::filesystem::directory_iterator(cut / "samples")) {
+    if (std::filesystem::exists(d.path() / "result.json")) ++complete;
+    for (auto& f : std::filesystem::directory_iterator(d.path()))
+      EXPECT_NE(f.path().extension(), ".tmp") << f.path();
+  }
+  EXPECT_EQ(complete, part.records.size());
+  EXPECT_FALSE(fileExists(cut / "summary.csv"));
+
+  const SweepResult resumed = runSweep(e, cut.path, o);
+  EXPECT_FALSE(resumed.cancelled);
+  EXPECT_EQ(resumed.skipped, part.records.size());
+  EXPECT_EQ(resumed.ran, 6u - part.records.size());
+  finish(e, cut.path, resumed);
+  EXPECT_EQ(summaryWithoutTiming(full.path), summaryWithoutTiming(cut.path));
+  EXPECT_EQ(readFile(full / "fits.csv"), readFile(cut / "fits.csv"));
+}
+
+TEST(Sweep, ADifferentExperimentInTheSameDirectoryIsRefused) {
+  Experiment e = smallExperiment();
+  e.sweep.pressures = {100.0};
+  e.sweep.samples = 1;
+  TempDir d("diff");
+  runSweep(e, d.path);
+  Experiment other = e;
+  other.config.material.kn = 2e4;
+  try {
+    runSweep(other, d.path);
+    FAIL() << "expected a refusal";
+  } catch (const PipelineError& err) {
+    EXPECT_NE(std::string(err.what()).find("material.kn"), std::string::npos) << err.what();
+  }
+  // Outputs may change between runs (e.g. turning the figures off).
+  Experiment sameButQuiet = e;
+  sameButQuiet.outputs.figures = false;
+  EXPECT_NO_THROW(runSweep(sameButQuiet, d.path));
+}
+
+TEST(Sweep, SavedSampleContinuesBitForBit) {
+  Experiment e = smallExperiment();
+  e.config.tolerances.maxSteps = 1000;  // stops before equilibrium
+  const SampleTask task = planSweep(e).at(0);
+  TempDir d("cont");
+  SampleSession first(e, task);
+  EXPECT_EQ(first.relax().status, RunStatus::StepLimit);
+  writeSample(e, d.path, first, first.record());
+
+  Experiment longer = e;
+  longer.config.tolerances.maxSteps = 2'000'000;
+  SampleSession straight(longer, task);
+  straight.relax();
+  ASSERT_TRUE(straight.record().converged);
+
+  LoadedState loaded = readStateFile(d / ("samples/" + task.id + "/state.h5"));
+  EXPECT_EQ(loaded.meta.sampleId, task.id);
+  EXPECT_EQ(parseExperiment(loaded.meta.experimentJson, Experiment{}, "").config.tolerances.maxSteps, 1000);
+  loaded.state.config.tolerances = longer.config.tolerances;
+  SampleSession resumed(longer, task, simulationFromState(loaded.state));
+  resumed.relax();
+  EXPECT_EQ(resumed.simulation().state().step, straight.simulation().state().step);
+  EXPECT_EQ(resumed.simulation().stateHash(), straight.simulation().stateHash());
+  EXPECT_EQ(resumed.record().energies, straight.record().energies);
+}
+
+TEST(Files, AtomicWriteLeavesTheOldFileOnFailure) {
+  TempDir d("atomic");
+  const std::string path = d / "summary.csv";
+  writeFileAtomic(path, "old\n");
+  EXPECT_EQ(readFile(path), "old\n");
+  // A full disk: the temporary is a link to /dev/full, so every write fails with ENOSPC.
+  ASSERT_EQ(::symlink("/dev/full", temporaryName(path).c_str()), 0);
+  try {
+    writeFileAtomic(path, std::string(1 << 16, 'x'));
+    FAIL() << "expected an error";
+  } catch (const PipelineError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("No space"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(readFile(path), "old\n");
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::symlink_status(temporaryName(path))));
+  // An unwritable place (a directory below a regular file).
+  EXPECT_THROW(writeFileAtomic(path + "/below", "x"), PipelineError);
+  EXPECT_THROW(makeDirectories(path + "/sub"), PipelineError);
+  EXPECT_EQ(readFile(path), "old\n");
+}
+
+TEST(Files, CsvReadsQuotedCellsAndRejectsRaggedRows) {
+  const CsvTable t = parseCsv("# comment\na,b\n1,\"x, \"\"y\"\"\"\n", "t.csv");
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.rows[0][1], "x, \"y\"");
+  EXPECT_EQ(t.column("B"), 1);
+  EXPECT_THROW(parseCsv("a,b\n1\n", "t.csv"), PipelineError);
+  EXPECT_EQ(exact(0.1), "0.10000000000000001");
+}
