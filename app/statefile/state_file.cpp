@@ -863,6 +863,12 @@ void writeStateFile(const std::string& path, const State& state, const StateFile
       std::filesystem::remove(tmp, ec);
     }
     throw PipelineError(prefix + e.what());
+  } catch (const H5::Exception& e) {  // not a std::exception; only the session's set-up can throw it here
+    if (created) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+    }
+    throw PipelineError(prefix + hdf5Detail(e));
   }
 }
 
@@ -895,6 +901,8 @@ LoadedState readStateFile(const std::string& path) {
     }
   } catch (const FileProblem& e) {
     throw PipelineError(prefix + e.what());
+  } catch (const H5::Exception& e) {  // the session's set-up, or a call outside the guarded blocks
+    throw PipelineError(prefix + hdf5Detail(e));
   }
   try {
     checkLoadable(out.state);
