@@ -8,14 +8,15 @@
 //       id radius and, per wall fix (fix wall/gran/region ... contacts), the contact flag, the force on
 //       the wall along the wall's axis and the sphere-wall separation along it.
 //
-//   peers_compare ks A.csv B.csv
+//   peers_compare ks A.csv B.csv [--walls yes|no]
 //       Two-sample Kolmogorov-Smirnov distance between the normal forces of two contact files, raw and
-//       normalised (f = F / <F> of each file). Prints one JSON line.
+//       normalised (f = F / <F> of each file). Sphere-sphere contacts only, as `elaston analyze` fits
+//       them, unless --walls yes. Prints one JSON line.
 //
 //   peers_compare fit CONTACTS.csv --out DIR
 //       Fallback while `elaston analyze` is not built: unbinned maximum-likelihood Bose-Einstein and
-//       Maxwell-Boltzmann fits of the elaston energies with the stats library; writes DIR/fits.csv with
-//       the columns of `elaston analyze` (model,beta,beta_err,mu,mu_err,loglik,aicc,ks).
+//       Maxwell-Boltzmann fits of the sphere-sphere elaston energies with the stats library; writes
+//       DIR/fits.csv with the columns of `elaston analyze` (model,beta,beta_err,mu,mu_err,loglik,aicc,ks).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -91,8 +92,9 @@ Table readDump(const fs::path& file) {
   return t;
 }
 
-// A contacts CSV with a header row; returns the named column.
-std::vector<double> readCsvColumn(const fs::path& file, const std::string& name) {
+// A contacts CSV with a header row; returns the named column, leaving out wall contacts (an id < 0) as
+// `elaston analyze` does unless walls is set.
+std::vector<double> readCsvColumn(const fs::path& file, const std::string& name, bool walls = false) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error("cannot read " + file.string());
   std::string line;
@@ -105,14 +107,23 @@ std::vector<double> readCsvColumn(const fs::path& file, const std::string& name)
   const auto it = std::find(head.begin(), head.end(), name);
   if (it == head.end()) throw std::runtime_error(file.string() + " has no column '" + name + "'");
   const auto k = static_cast<std::size_t>(it - head.begin());
+  std::vector<std::size_t> idCols;
+  for (const char* id : {"id1", "id2"}) {
+    const auto jt = std::find(head.begin(), head.end(), id);
+    if (jt != head.end()) idCols.push_back(static_cast<std::size_t>(jt - head.begin()));
+  }
   std::vector<double> out;
   while (std::getline(in, line)) {
-    if (line.empty()) continue;
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
     std::stringstream ss(line);
-    std::string c;
-    for (std::size_t i = 0; i <= k; ++i)
-      if (!std::getline(ss, c, ',')) throw std::runtime_error(file.string() + ": short row");
-    out.push_back(toNumber(c, file.string()));
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (cells.size() <= k) throw std::runtime_error(file.string() + ": short row");
+    bool wall = false;
+    for (auto c : idCols)
+      if (c < cells.size() && toNumber(cells[c], file.string()) < 0) wall = true;
+    if (wall && !walls) continue;
+    out.push_back(toNumber(cells[k], file.string()));
   }
   return out;
 }
@@ -225,9 +236,9 @@ double mean(const std::vector<double>& v) {
   return s / static_cast<double>(v.size());
 }
 
-int ks(const std::vector<std::string>& files) {
+int ks(const std::vector<std::string>& files, bool walls) {
   if (files.size() != 2) throw std::runtime_error("ks takes two contact files");
-  const auto a = readCsvColumn(files[0], "force"), b = readCsvColumn(files[1], "force");
+  const auto a = readCsvColumn(files[0], "force", walls), b = readCsvColumn(files[1], "force", walls);
   if (a.empty() || b.empty()) throw std::runtime_error("ks: a contact file has no rows");
   const double ma = mean(a), mb = mean(b);
   std::vector<double> na(a), nb(b);
@@ -250,7 +261,7 @@ int fit(const std::vector<std::string>& files, const std::map<std::string, std::
   if (files.size() != 1) throw std::runtime_error("fit takes one contact file");
   const fs::path dir = need(kv, "out");
   fs::create_directories(dir);
-  const auto e = readCsvColumn(files[0], "energy");
+  const auto e = readCsvColumn(files[0], "energy");  // sphere-sphere contacts, as elaston analyze
   namespace st = elaston::stats;
   const auto be = st::fitBoseEinsteinMl(e);
   const auto mb = st::fitMaxwellBoltzmannMl(e);
@@ -272,7 +283,7 @@ int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help") {
     std::fprintf(argc < 2 ? stderr : stdout,
                  "usage: peers_compare import-lammps --pairs F --spheres F --kn KN --out CSV\n"
-                 "       peers_compare ks A.csv B.csv\n"
+                 "       peers_compare ks A.csv B.csv [--walls yes|no]\n"
                  "       peers_compare fit CONTACTS.csv --out DIR\n");
     return argc < 2 ? 2 : 0;
   }
@@ -281,7 +292,12 @@ int main(int argc, char** argv) {
     std::vector<std::string> pos;
     const auto kv = options(argc, argv, 2, pos);
     if (mode == "import-lammps") return importLammps(kv);
-    if (mode == "ks") return ks(pos);
+    if (mode == "ks") {
+      const auto it = kv.find("walls");
+      if (it != kv.end() && it->second != "yes" && it->second != "no")
+        throw std::runtime_error("--walls takes yes or no, not '" + it->second + "'");
+      return ks(pos, it != kv.end() && it->second == "yes");
+    }
     if (mode == "fit") return fit(pos, kv);
     std::fprintf(stderr, "unknown mode '%s'\n", mode.c_str());
     return 2;

@@ -7,6 +7,10 @@
 //       the workbench under the same stopping rule and writes DIR/workbench.json (steps, seconds,
 //       observables) and DIR/workbench_contacts.csv (the `elaston analyze` contact format).
 //
+//   peers_export trace --edge L --seed S --pr P [--steps T] [--every K]
+//       The wall positions every K steps of the first T steps (check of the wall bodies against LAMMPS,
+//       in.scene.lmp `-var mode trace`).
+//
 //   peers_export packing --n N --seed S --pr P --out DIR [--pre-steps M] [--steps T]
 //       Throughput: pre-relaxes a sample of about N spheres (FIRE, preloaded; the way it is made does
 //       not matter here), writes the relaxed packing (spheres and the walls where they stand) as
@@ -61,7 +65,8 @@ struct Args {
                "usage: peers_export scene --edge L --seed S --pr P --out DIR [--keep 0.8] [--method "
                "dashpot|fire|local|viscous]\n"
                "                           [--max-steps N] [--kinetic-ratio T] [--no-relax]\n"
-               "       peers_export packing --n N --seed S --pr P --out DIR [--pre-steps M] [--steps T]\n");
+               "       peers_export packing --n N --seed S --pr P --out DIR [--pre-steps M] [--steps T]\n"
+               "       peers_export trace --edge L --seed S --pr P [--steps T] [--every K]\n");
   std::exit(rc);
 }
 
@@ -281,6 +286,26 @@ double timeSteps(Simulation& sim, std::int64_t steps) {
   return t / static_cast<double>(steps) / static_cast<double>(sim.sphereCount()) * 1e9;
 }
 
+// The first steps of the letter's dynamics on the scene's sample: the six wall positions every K steps
+// (the same numbers in.scene.lmp prints with `-var mode trace`), to check the wall bodies step by step.
+int trace(const Args& a) {
+  const double edge = a.num("edge", 10), keep = a.num("keep", 0.8), pr = a.num("pr", 1e-4);
+  const auto seed = static_cast<std::uint64_t>(a.num("seed", 1));
+  const auto every = static_cast<std::int64_t>(a.num("every", 100));
+  const auto steps = static_cast<std::int64_t>(a.num("steps", 1000));
+  const Sample sample = buildHcpSample(letterSpec(edge, keep, seed));
+  const SimulationConfig c =
+      letterConfig(pr, Relaxation::Dashpot, std::numeric_limits<double>::max(), steps + 1);
+  Simulation sim(sample, c, seed);
+  for (std::int64_t k = 0; k <= steps; k += every) {
+    if (k > 0) sim.advance(every);
+    const auto& w = sim.state().walls.position;
+    std::printf("TRACE %lld %.10g %.10g %.10g %.10g %.10g %.10g\n", static_cast<long long>(sim.state().step),
+                w[0], w[1], w[2], w[3], w[4], w[5]);
+  }
+  return 0;
+}
+
 int packing(const Args& a) {
   const double n = a.num("n", 1000), pr = a.num("pr", 1e-4);
   const auto seed = static_cast<std::uint64_t>(a.num("seed", 1));
@@ -347,8 +372,9 @@ int main(int argc, char** argv) {
   Args a;
   a.mode = argv[1];
   if (a.mode == "--help" || a.mode == "-h") usage(0);
-  static const char* known[] = {"edge",      "keep",          "seed",     "pr", "out",       "method",
-                                "max-steps", "kinetic-ratio", "no-relax", "n",  "pre-steps", "steps"};
+  static const char* known[] = {"edge",      "keep",      "seed",          "pr",       "out",
+                                "method",    "max-steps", "kinetic-ratio", "no-relax", "n",
+                                "pre-steps", "steps",     "every"};
   for (int i = 2; i < argc; ++i) {
     const std::string arg(argv[i]);
     if (arg.size() < 3 || arg[0] != '-' || arg[1] != '-') {
@@ -374,6 +400,7 @@ int main(int argc, char** argv) {
   try {
     if (a.mode == "scene") return scene(a);
     if (a.mode == "packing") return packing(a);
+    if (a.mode == "trace") return trace(a);
     usage(2);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "peers_export: %s\n", e.what());

@@ -116,12 +116,14 @@ def read_forces(path):
 
 
 def contact_summary(path, n_spheres):
+    """Sphere-sphere contacts (as elaston analyze fits them): count, Z = 2 contacts / N, <F>, std/mean."""
     rows = read_forces(path)
-    forces = [f for _, _, f in rows]
-    pairs = sum(1 for _, b, _ in rows if b >= 0)
+    forces = [f for a, b, f in rows if a >= 0 and b >= 0]
+    pairs = len(forces)
+    mean = sum(forces) / pairs
     return {"contacts": len(rows), "pair_contacts": pairs, "wall_contacts": len(rows) - pairs,
-            "coordination": 2.0 * pairs / n_spheres, "mean_force": sum(forces) / len(forces),
-            "cv_force": statistics.pstdev(forces) / (sum(forces) / len(forces))}
+            "coordination": 2.0 * pairs / n_spheres, "mean_force": mean, "cv_force": statistics.pstdev(forces) / mean,
+            "negative_forces": sum(1 for _, _, f in rows if f < 0)}
 
 
 def ks_distance(compare, a, b):
@@ -130,34 +132,59 @@ def ks_distance(compare, a, b):
 
 
 def fit(elaston, compare, csv_path, out_dir):
-    """Bose-Einstein beta and mu of a contact file: `elaston analyze` if built, else the fallback."""
+    """Bose-Einstein beta and mu (unbinned ML on the sphere-sphere elaston energies) of a contact file:
+    `elaston analyze` if built, else peers_compare's fallback with the stats library."""
     if elaston:
-        run([elaston, "analyze", csv_path, "--out", out_dir, "--kn", repr(KN)])
+        cmd = [elaston, "analyze", csv_path, "--out", out_dir, "--kn", repr(KN)]
         source = "elaston analyze"
     else:
-        run([compare, "fit", csv_path, "--out", out_dir], ok=(0, 3))
+        cmd = [compare, "fit", csv_path, "--out", out_dir]
         source = "peers_compare fit (stats library fallback)"
-    fits_path = os.path.join(out_dir, "fits.csv")
-    with open(fits_path) as f:
+    nan = float("nan")
+    res = {"source": source, "beta": nan, "beta_err": nan, "mu": nan, "mu_err": nan, "ks_fit": nan,
+           "preferred": "", "fits": os.path.join(out_dir, "fits.csv")}
+    try:
+        out, _, _ = run(cmd, ok=(0, 3))
+    except RuntimeError as e:
+        res["error"] = str(e)[-600:]
+        log("  fit failed: %s" % res["error"])
+        return res
+    m = re.search(r"preferred energy law by AICc: (\w+)", out)
+    if m:
+        res["preferred"] = m.group(1)
+    with open(res["fits"]) as f:
         rows = list(csv.DictReader(f))
-    be = None
-    for row in rows:
-        name = row.get("model", "").lower().replace("-", "").replace("_", "").replace(" ", "")
-        if name in ("be", "boseeinstein") or name.startswith("boseeinstein"):
-            be = row
-            break
-    if be is None:
-        raise RuntimeError("no Bose-Einstein row in " + fits_path)
 
     def num(x):
         try:
             return float(x)
         except (TypeError, ValueError):
-            return float("nan")
+            return nan
 
-    return {"source": source, "beta": num(be.get("beta")), "beta_err": num(be.get("beta_err")),
-            "mu": num(be.get("mu")), "mu_err": num(be.get("mu_err")), "ks_fit": num(be.get("ks")),
-            "fits": fits_path}
+    def is_be(row):
+        name = row.get("model", "").lower().replace("-", "").replace("_", "").replace(" ", "")
+        return name in ("be", "boseeinstein")
+
+    # elaston analyze: one row per (model, method, variable) with param1/value1/error1, param2/...;
+    # the fallback (and the brief's contract): columns beta, beta_err, mu, mu_err, ks.
+    be = [r for r in rows if is_be(r) and r.get("method", "ml") == "ml" and r.get("variable", "energy") == "energy"]
+    if not be:
+        res["error"] = "no Bose-Einstein ML energy row in " + res["fits"]
+        return res
+    row = be[0]
+    if "beta" in row:
+        res.update(beta=num(row["beta"]), beta_err=num(row.get("beta_err")), mu=num(row.get("mu")),
+                   mu_err=num(row.get("mu_err")))
+    else:
+        for k in ("1", "2", "3"):
+            p = row.get("param" + k, "")
+            if p in ("beta", "mu"):
+                res[p] = num(row.get("value" + k))
+                res[p + "_err"] = num(row.get("error" + k))
+    res["ks_fit"] = num(row.get("ks"))
+    res["bootstrap_p"] = num(row.get("bootstrap_p"))
+    res["note"] = row.get("note", "")
+    return res
 
 
 def find_elaston(build, given):
@@ -291,8 +318,8 @@ def tables(a, relax, thr, seed_ks):
         lines.append("\n## Force distributions: the two codes against the spread over seeds\n")
         lines.append("| p R/Kn | KS(workbench, LAMMPS) same sample, F | same, f = F/<F> | KS between seeds, workbench, F | "
                      "between seeds, LAMMPS, F | between seeds, f (both codes) | beta: workbench - LAMMPS | "
-                     "beta: sd over seeds | mu: workbench - LAMMPS |")
-        lines.append("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+                     "beta: sd over seeds | beta: fit error | mu: workbench - LAMMPS | preferred law by AICc (workbench / LAMMPS) |")
+        lines.append("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
         for pr in a.pressures:
             rs = [r for r in relax if r["pr"] == pr]
             if not rs:
@@ -305,11 +332,15 @@ def tables(a, relax, thr, seed_ks):
             dbeta = [x - y for x, y in zip(bw, bl)]
             dmu = [x - y for x, y in zip(mw, ml)]
             sd_b = [s for s in (mean_sd(bw)[1], mean_sd(bl)[1]) if math.isfinite(s)]
-            lines.append("| %g | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            errs = [r["fit_workbench"]["beta_err"] for r in rs] + [r["fit_lammps"]["beta_err"] for r in rs]
+            pref = "%s / %s" % (",".join(sorted(set(r["fit_workbench"].get("preferred", "") or "?" for r in rs))),
+                                ",".join(sorted(set(r["fit_lammps"].get("preferred", "") or "?" for r in rs))))
+            lines.append("| %g | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 pr, fmt_ms([r["ks"]["ks_raw"] for r in rs], "%.3f"), fmt_ms([r["ks"]["ks_norm"] for r in rs], "%.3f"),
                 fmt_ms(sk.get("workbench_raw", []), "%.3f"), fmt_ms(sk.get("lammps_raw", []), "%.3f"),
                 fmt_ms(sk.get("workbench_norm", []) + sk.get("lammps_norm", []), "%.3f"),
-                fmt_ms(dbeta, "%.3f"), ("%.3f" % statistics.mean(sd_b)) if sd_b else "n/a", fmt_ms(dmu, "%.2g")))
+                fmt_ms(dbeta, "%.3f"), ("%.3f" % statistics.mean(sd_b)) if sd_b else "n/a",
+                fmt_ms(errs, "%.3f").split(" ")[0], fmt_ms(dmu, "%.2g"), pref))
         src = sorted(set(r["fit_workbench"]["source"] for r in relax))
         lines.append("\n(fits: %s; beta, mu: unbinned Bose-Einstein fit of the elaston energies)" % ", ".join(src))
     if thr:
