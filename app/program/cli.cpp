@@ -15,6 +15,7 @@
 #include "pipeline/files.h"
 #include "pipeline/outputs.h"
 #include "pipeline/report.h"
+#include "pipeline/speed_study.h"
 #include "pipeline/sweep.h"
 #include "statefile/state_file.h"
 
@@ -458,6 +459,109 @@ int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostr
   return finishStudy(e, outDir, sweep, sv, out, err);
 }
 
+const char* kSpeedHelp =
+    "usage: elaston speed-study [FILE] [--preset NAME] [--set key=value]... --out DIR [--pressure P]\n"
+    "                           [--samples N] [--jobs N]\n"
+    "\n"
+    "Speed against error of the relaxation: the same lattices relaxed with the experiment's settings, then "
+    "one\n"
+    "change at a time (time-step factor, unbalanced-force tolerance, relaxation method), each against a "
+    "tightly\n"
+    "converged reference (dtFactor 0.05, tolerances / 100). Writes DIR/speed_error.csv: steps, wall time, "
+    "the\n"
+    "fitted beta and mu, <E>, and their deviations from the reference. If DIR holds a study, the\n"
+    "table goes into that DIR's report.html the next time `elaston run` writes it.\n"
+    "  --pressure P   the pressure (default: the geometric middle of the experiment's pressures)\n"
+    "  --samples N    lattices per variant, [1, 1000] (default 3)\n";
+
+int speedCommand(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
+  std::string file, presetName, outDir;
+  std::vector<std::string> sets;
+  SpeedStudyOptions so;
+  for (std::size_t i = 1; i < a.size(); ++i) {
+    const std::string& o = a[i];
+    auto value = [&](const char* name) -> std::string {
+      if (i + 1 >= a.size()) throw PipelineError(std::string(name) + " needs a value");
+      return a[++i];
+    };
+    if (o == "--help" || o == "-h") {
+      out << kSpeedHelp;
+      return 0;
+    } else if (o == "--preset") {
+      presetName = value("--preset");
+    } else if (o == "--set") {
+      sets.push_back(value("--set"));
+    } else if (o == "--out") {
+      outDir = value("--out");
+    } else if (o == "--pressure") {
+      const std::string v = value("--pressure");
+      if (!parseDouble(v, so.pressure) || !(so.pressure > 0) || !std::isfinite(so.pressure))
+        throw PipelineError("--pressure " + v + " is out of range: accepted a number in (0, inf)");
+    } else if (o == "--samples") {
+      const std::string v = value("--samples");
+      long long n;
+      if (!parseInt(v, n) || n < 1 || n > 1000)
+        throw PipelineError("--samples " + v + " is out of range: accepted an integer in [1, 1000]");
+      so.samples = static_cast<int>(n);
+    } else if (o == "--jobs" || o == "-j") {
+      const std::string v = value("--jobs");
+      long long n;
+      if (!parseInt(v, n) || n < 1 || n > 256)
+        throw PipelineError("--jobs " + v + " is out of range: accepted an integer in [1, 256]");
+      so.jobs = static_cast<int>(n);
+    } else if (!o.empty() && o[0] == '-') {
+      throw PipelineError("elaston speed-study: unknown option '" + o + "' (see elaston speed-study --help)");
+    } else if (file.empty()) {
+      file = o;
+    } else {
+      throw PipelineError("elaston speed-study: one experiment FILE only");
+    }
+  }
+  if (outDir.empty()) throw PipelineError("elaston speed-study: --out DIR is required");
+  Experiment e = preset(presetName.empty() ? "paper" : presetName);
+  if (!file.empty()) e = loadExperiment(file, e);
+  for (auto& s : sets) applySetting(e, s);
+  e.validate();
+  installInterruptHandler();
+  so.cancel = &g_cancel;
+  so.progress = [&](std::size_t done, std::size_t total) {
+    if (::isatty(2) == 1)
+      err << "\rspeed study: " << done << "/" << total << " runs" << (done == total ? "\n" : "")
+          << std::flush;
+    else if (done == total || done % 10 == 0)
+      err << "speed study: " << done << "/" << total << " runs\n";
+  };
+  if (so.pressure == 0) {
+    const auto ps = e.pressures();
+    so.pressure = std::sqrt(ps.front() * ps.back());
+  }
+  const auto rows = runSpeedStudy(e, so);
+  makeDirectories(outDir);
+  const std::string csv = speedErrorCsv(rows, so.pressure);
+  writeFileAtomic(outDir + "/speed_error.csv", csv);
+  out << "speed against error at p = " << brief(so.pressure) << " (" << so.samples
+      << " lattices per variant):\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "%-50s %9s %9s %10s %10s %8s %10s  %s\n", "variant", "steps", "seconds",
+                "beta", "d_beta", "sigma", "d<E>", "status");
+  out << line;
+  for (auto& r : rows) {
+    const std::string status = r.converged == r.samples ? "ok"
+                                                        : std::to_string(r.samples - r.converged) + " of " +
+                                                              std::to_string(r.samples) + " not converged";
+    std::snprintf(line, sizeof line, "%-50s %9.0f %9.3g %10.5g %+10.2e %+8.2f %+10.2e  %s\n",
+                  r.variant.name.c_str(), r.steps, r.wallSeconds, r.beta, r.dBeta, r.dBetaSigma,
+                  r.dMeanEnergy, status.c_str());
+    out << line;
+  }
+  out << "wrote " << outDir << "/speed_error.csv\n";
+  if (fileExists(outDir + "/experiment.json"))
+    out << "DIR holds a study: run the same `elaston run` on it again to put this table into report.html "
+           "(the "
+           "samples are read back, nothing is run again)\n";
+  return 0;
+}
+
 int keysCommand(std::ostream& out) {
   out << "Experiment keys (JSON: nested objects, e.g. {\"material\": {\"kn\": 1e4}}; --set "
          "material.kn=1e4):\n\n";
@@ -500,6 +604,7 @@ int runCommand(const std::vector<std::string>& args, const Services& services, s
     if (args[0] == "run") return runCommand_(args, services, out, err);
     if (args[0] == "analyze" || args[0] == "analyse") return analyzeCommand(args, services, out, err);
     if (args[0] == "keys" || args[0] == "--help-keys") return keysCommand(out);
+    if (args[0] == "speed-study") return speedCommand(args, out, err);
     err << "elaston: unknown command '" << args[0] << "'\n\n" << usage();
     return 1;
   } catch (const std::exception& ex) {
