@@ -11,7 +11,7 @@ PKGS=(
   libvtk9-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   xvfb xauth libgl1-mesa-dri mesa-utils
-  python3
+  python3 python3-numpy python3-h5py
 )
 
 missing=()
