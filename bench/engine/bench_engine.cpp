@@ -49,7 +49,8 @@ Relaxation parseMethod(const std::string& m) {
   if (m == "local") return Relaxation::Local;
   if (m == "viscous") return Relaxation::Viscous;
   if (m == "dashpot") return Relaxation::Dashpot;
-  std::fprintf(stderr, "unknown method '%s' (accepted: fire, local, viscous, dashpot)\n", m.c_str());
+  if (m == "fire2") return Relaxation::Fire2;
+  std::fprintf(stderr, "unknown method '%s' (accepted: fire, fire2, local, viscous, dashpot)\n", m.c_str());
   std::exit(2);
 }
 
@@ -141,49 +142,115 @@ void throughput(const Options& opt) {
       kLammpsUsPerParticleStep);
 }
 
+// The static state a run ended in: packing fraction, sphere-sphere contacts per sphere, mean elaston
+// energy in units of p^2 / Kn (walls included) and std(f) / <f> of the contact forces (walls included).
+struct FinalState {
+  double phi = 0, z = 0, energy = 0, cvForce = 0, meanE = 0;
+};
+
+FinalState finalState(const Simulation& sim, double p) {
+  FinalState s;
+  const auto snap = sim.snapshot();
+  const Observables& o = snap->observables;
+  double sf = 0, sf2 = 0, se = 0;
+  for (const Elaston& e : snap->elastons) {
+    sf += e.normalForce, sf2 += e.normalForce * e.normalForce, se += e.energy;
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(1, snap->elastons.size()));
+  const double mf = sf / n;
+  s.phi = o.packingFraction;
+  s.z = o.coordination;
+  s.meanE = se / n;
+  s.energy = s.meanE * sim.config().material.kn / (p * p);
+  s.cvForce = std::sqrt(std::max(sf2 / n - mf * mf, 0.0)) / mf;
+  return s;
+}
+
+// Continues a run to 100x tighter tolerances (the stopping rule's own error is the difference).
+FinalState tighten(Simulation& sim, double p) {
+  State st = sim.saveState();
+  st.config.tolerances.unbalancedForce *= 0.01;
+  st.config.tolerances.kineticRatio *= 0.01;
+  st.config.tolerances.wallStress *= 0.01;
+  sim.restoreState(st);
+  sim.relax();
+  return finalState(sim, p);
+}
+
+struct Stat {
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  void add(double x) { sum += x, sum2 += x * x, ++n; }
+  double mean() const { return n ? sum / n : 0; }
+  double sd() const { return n > 1 ? std::sqrt(std::max(sum2 - sum * sum / n, 0.0) / (n - 1)) : 0; }
+};
+
 void relaxation(const Options& opt) {
   std::printf(
       "\n== Time to static equilibrium, N ~ 1000 (unbalanced < 1e-3, E_kin/E_el < 1e-4, walls within 1%%)\n");
   std::printf(
-      "   error columns: how far the final state is from the same run continued to 100x tighter "
-      "tolerances\n");
-  std::printf("%-8s %8s %4s %9s %8s %9s %9s %9s %9s %9s\n", "method", "pR/Kn", "seed", "steps", "seconds",
-              "unbal", "wallErr", "dPhi", "dMeanE", "status");
-  for (Relaxation m : opt.methods)
-    for (double pr : opt.pressures) {
+      "   final state: packing fraction phi, contacts per sphere z, <E> Kn / p^2 and std(f)/<f> (walls "
+      "included)\n"
+      "   dPhi, dMeanE: how far the final state is from the same run continued to 100x tighter tolerances\n"
+      "   reference (ref): the default (fire) run of the same seed continued to 100x tighter tolerances;\n"
+      "   summary rows: mean over seeds of (method - ref), and in [] the seed-to-seed sd of ref\n");
+  std::printf("%-8s %8s %4s %9s %8s %9s %9s %8s %7s %7s %7s %9s %9s %9s\n", "method", "pR/Kn", "seed",
+              "steps", "seconds", "unbal", "wallErr", "phi", "z", "E*", "cv(f)", "dPhi", "dMeanE", "status");
+  const int nSeeds = opt.seeds;
+  for (double pr : opt.pressures) {
+    const double p = pr * SimulationConfig{}.material.kn / 0.5;
+    auto run = [&](Relaxation m, int seed, RunResult& r, FinalState& fin, FinalState& tight) {
+      Sample sample = letterSample(opt.smoke ? 200 : 1000, static_cast<std::uint64_t>(seed));
+      SimulationConfig c = letterConfig(pr);
+      c.relaxation.method = m;
+      c.tolerances.maxSteps = opt.smoke ? 20000 : 1500000;
+      Simulation sim(sample, c, static_cast<std::uint64_t>(seed));
+      r = sim.relax();
+      fin = finalState(sim, p);
+      tight = tighten(sim, p);
+    };
+    // The default method's runs are the reference's first part: kept, not run twice.
+    const Relaxation defaultMethod = RelaxationParams{}.method;
+    std::vector<FinalState> ref(nSeeds + 1), refStop(nSeeds + 1);
+    std::vector<RunResult> refRun(nSeeds + 1);
+    Stat refPhi, refZ, refE, refCv;
+    for (int seed = 1; seed <= nSeeds; ++seed) {
+      run(defaultMethod, seed, refRun[seed], refStop[seed], ref[seed]);
+      refPhi.add(ref[seed].phi), refZ.add(ref[seed].z), refE.add(ref[seed].energy),
+          refCv.add(ref[seed].cvForce);
+    }
+    for (Relaxation m : opt.methods) {
       double sumSec = 0, maxSec = 0;
       std::int64_t sumSteps = 0;
-      for (int seed = 1; seed <= opt.seeds; ++seed) {
-        Sample sample = letterSample(opt.smoke ? 200 : 1000, static_cast<std::uint64_t>(seed));
-        SimulationConfig c = letterConfig(pr);
-        c.relaxation.method = m;
-        c.tolerances.maxSteps = opt.smoke ? 20000 : 1500000;
-        Simulation sim(sample, c, static_cast<std::uint64_t>(seed));
-        RunResult r = sim.relax();
-        const Observables o = r.final;
-        const double meanE =
-            o.energy.elastic() / static_cast<double>(std::max<std::int64_t>(1, o.contacts + o.wallContacts));
-        // Continue to tight tolerances to measure the convergence error the stopping rule leaves.
-        State st = sim.saveState();
-        st.config.tolerances.unbalancedForce *= 0.01;
-        st.config.tolerances.kineticRatio *= 0.01;
-        st.config.tolerances.wallStress *= 0.01;
-        sim.restoreState(st);
-        RunResult tight = sim.relax();
-        const Observables& t = tight.final;
-        const double meanEt =
-            t.energy.elastic() / static_cast<double>(std::max<std::int64_t>(1, t.contacts + t.wallContacts));
-        std::printf("%-8s %8.0e %4d %9lld %8.3f %9.2e %9.2e %9.2e %9.2e %9s\n", relaxationName(m), pr, seed,
-                    static_cast<long long>(r.steps), r.wallSeconds, o.unbalancedForce, o.wallStressError,
-                    std::abs(o.packingFraction - t.packingFraction) / t.packingFraction,
-                    std::abs(meanE - meanEt) / meanEt, runStatusName(r.status));
+      int converged = 0;
+      Stat dPhi, dZ, dE, dCv;
+      for (int seed = 1; seed <= nSeeds; ++seed) {
+        RunResult r;
+        FinalState fin, tight;
+        if (m == defaultMethod)
+          r = refRun[seed], fin = refStop[seed], tight = ref[seed];
+        else
+          run(m, seed, r, fin, tight);
+        std::printf("%-8s %8.0e %4d %9lld %8.3f %9.2e %9.2e %8.4f %7.3f %7.3f %7.3f %9.2e %9.2e %9s\n",
+                    relaxationName(m), pr, seed, static_cast<long long>(r.steps), r.wallSeconds,
+                    r.final.unbalancedForce, r.final.wallStressError, fin.phi, fin.z, fin.energy, fin.cvForce,
+                    std::abs(fin.phi - tight.phi) / tight.phi,
+                    std::abs(fin.meanE - tight.meanE) / tight.meanE, runStatusName(r.status));
         sumSec += r.wallSeconds;
         maxSec = std::max(maxSec, r.wallSeconds);
         sumSteps += r.steps;
+        converged += r.status == RunStatus::Converged;
+        dPhi.add(fin.phi - ref[seed].phi), dZ.add(fin.z - ref[seed].z), dE.add(fin.energy - ref[seed].energy),
+            dCv.add(fin.cvForce - ref[seed].cvForce);
       }
-      std::printf("%-8s %8.0e mean %9lld %8.3f (max %.3f s)\n", relaxationName(m), pr,
-                  static_cast<long long>(sumSteps / opt.seeds), sumSec / opt.seeds, maxSec);
+      std::printf(
+          "%-8s %8.0e mean %9lld %8.3f (max %.3f s, %d/%d converged) vs ref: phi %+.4f [%.4f] z %+.3f [%.3f]"
+          " E* %+.3f [%.3f] cv(f) %+.3f [%.3f]\n",
+          relaxationName(m), pr, static_cast<long long>(sumSteps / nSeeds), sumSec / nSeeds, maxSec,
+          converged, nSeeds, dPhi.mean(), refPhi.sd(), dZ.mean(), refZ.sd(), dE.mean(), refE.sd(), dCv.mean(),
+          refCv.sd());
     }
+  }
 }
 
 }  // namespace
@@ -227,7 +294,7 @@ int main(int argc, char** argv) {
       opt.seeds = std::atoi(next().c_str());
     } else if (a == "--help") {
       std::printf(
-          "usage: bench_engine [--smoke] [--sizes N,..] [--methods fire,local,viscous,dashpot]"
+          "usage: bench_engine [--smoke] [--sizes N,..] [--methods fire,fire2,local,viscous,dashpot]"
           " [--pressures pR/Kn,..] [--seeds K] [--only throughput|relaxation]\n");
       return 0;
     } else {

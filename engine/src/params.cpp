@@ -24,6 +24,8 @@ const char* relaxationName(Relaxation r) {
       return "local";
     case Relaxation::Fire:
       return "fire";
+    case Relaxation::Fire2:
+      return "fire2";
   }
   return "?";
 }
@@ -57,6 +59,10 @@ void RelaxationParams::validate() const {
   requireRange("relaxation.fireAlpha0", fireAlpha0, 0, Bound::Open, 1, Bound::Open);
   requireRange("relaxation.fireFAlpha", fireFAlpha, 0, Bound::Open, 1, Bound::Closed);
   requireRange("relaxation.fireDtMaxFactor", fireDtMaxFactor, 1, Bound::Closed, 10, Bound::Closed);
+  requireRange("relaxation.fire2Delay", fire2Delay, 0, Bound::Closed, 1000, Bound::Closed);
+  requireRange("relaxation.fire2Alpha0", fire2Alpha0, 0, Bound::Open, 1, Bound::Open);
+  requireRange("relaxation.fire2DtMaxFactor", fire2DtMaxFactor, 1, Bound::Closed, 20, Bound::Closed);
+  requireRange("relaxation.fire2DtMinFactor", fire2DtMinFactor, 0, Bound::Open, 1, Bound::Closed);
   requireRange("relaxation.preloadLevel", preloadLevel, 0, Bound::Closed, 0.1, Bound::Closed);
   requireRange("relaxation.preloadStages", preloadStages, 1, Bound::Closed, 20, Bound::Closed);
   requireRange("relaxation.preloadTolerance", preloadTolerance, 0, Bound::Open, 1, Bound::Closed);

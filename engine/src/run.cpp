@@ -231,8 +231,10 @@ void Simulation::setKn(double kn) {
   const double dtRatio = s_.dt / s_.dt0;
   restoreDerived_();
   // The automatic step follows Kn at once; FIRE keeps its current multiple of the base step.
-  s_.dt = std::min(s_.dt0 * dtRatio, s_.config.relaxation.fireDtMaxFactor * s_.dt0);
-  if (s_.config.relaxation.method != Relaxation::Fire) s_.dt = s_.dt0;
+  const RelaxationParams& rp = s_.config.relaxation;
+  const double dtMax = rp.method == Relaxation::Fire2 ? rp.fire2DtMaxFactor : rp.fireDtMaxFactor;
+  s_.dt = std::min(s_.dt0 * dtRatio, dtMax * s_.dt0);
+  if (rp.method != Relaxation::Fire && rp.method != Relaxation::Fire2) s_.dt = s_.dt0;
   computeForces_(false);
   s_.ledger.injected += elasticEnergy_() - before;
 }

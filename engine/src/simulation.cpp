@@ -153,6 +153,8 @@ Simulation::Simulation(const Sample& sample, const SimulationConfig& config, std
 
   restoreDerived_();
   s_.dt = s_.dt0;
+  s_.fire.alpha = config.relaxation.method == Relaxation::Fire2 ? config.relaxation.fire2Alpha0
+                                                                : config.relaxation.fireAlpha0;
   detail::buildNeighborList(s_, impl_->skinAbs, config.walls.mode != WallMode::None);
   partition_();
   computeForces_(false);
@@ -366,9 +368,9 @@ void Simulation::book_(const KickBooks& kb) {
 
 void Simulation::stepOnce() {
   Impl& I = *impl_;
-  const double dt = s_.dt, h = 0.5 * dt;
   const RelaxationParams& rp = s_.config.relaxation;
   const Relaxation method = rp.method;
+  const double dt = s_.dt, h = 0.5 * dt;
   const bool fric = frictional();
   const bool books = !s_.fd.empty();
   const bool walls = s_.config.walls.mode != WallMode::None;
@@ -456,7 +458,7 @@ void Simulation::stepOnce() {
   profile_.forces += seconds(t2, t3);
 
   // Stage 4+5: per chunk, add the lanes' buffers and the wall contacts, then the second half kick.
-  const bool fire = method == Relaxation::Fire;
+  const bool fire = method == Relaxation::Fire || method == Relaxation::Fire2;
   lanes_([&](int k) {
     ChunkSums& cs = sums[k];
     cs = ChunkSums{};
@@ -528,6 +530,7 @@ void Simulation::fireUpdate_(double power, double f2, double v2, double t2s, dou
   const bool fric = frictional();
   const bool movingWalls = s_.config.walls.mode == WallMode::StressControlled;
   FireState& fs = s_.fire;
+  const bool fire2 = rp.method == Relaxation::Fire2;
   double after = 0;
   if (power > 0) {
     const double a = fs.alpha;
@@ -555,11 +558,20 @@ void Simulation::fireUpdate_(double power, double f2, double v2, double t2s, dou
         V = V * (1 - a) + (s_.walls.force[w] + s_.wallLoadPrev[w]) * (a * sWall);
         after += 0.5 * s_.walls.mass[w] * V * V;
       }
-    if (++fs.positiveSteps > rp.fireNMin) {
-      s_.dt = std::min(s_.dt * rp.fireFInc, rp.fireDtMaxFactor * s_.dt0);
+    if (++fs.positiveSteps > (fire2 ? rp.fire2Delay : rp.fireNMin)) {
+      s_.dt = std::min(s_.dt * rp.fireFInc, (fire2 ? rp.fire2DtMaxFactor : rp.fireDtMaxFactor) * s_.dt0);
       fs.alpha *= rp.fireFAlpha;
     }
   } else {
+    if (fire2) {
+      // FIRE 2.0: no dt decrease (and no alpha reset) during the first fire2Delay steps, dt not below
+      // dt_min; then a step back by dt/2 (the new dt) along the current velocities.
+      if (s_.step >= rp.fire2Delay) {
+        if (s_.dt * rp.fireFDec >= rp.fire2DtMinFactor * s_.dt0) s_.dt *= rp.fireFDec;
+        fs.alpha = rp.fire2Alpha0;
+      }
+      fire2StepBack_(-0.5 * s_.dt);
+    }
     lanes_([&](int k) {
       for (std::int32_t i = I.chunkBegin[k]; i < I.chunkBegin[k + 1]; ++i) {
         s_.v[i] = Vec3{};
@@ -567,13 +579,40 @@ void Simulation::fireUpdate_(double power, double f2, double v2, double t2s, dou
       }
     });
     s_.walls.velocity = {0, 0, 0, 0, 0, 0};
-    // FIRE 2.0's floor on dt keeps a run from stalling after many resets.
-    s_.dt = std::max(s_.dt * rp.fireFDec, 0.02 * s_.dt0);
-    fs.alpha = rp.fireAlpha0;
+    if (!fire2) {
+      // FIRE 2.0's floor on dt keeps a run from stalling after many resets.
+      s_.dt = std::max(s_.dt * rp.fireFDec, 0.02 * s_.dt0);
+      fs.alpha = rp.fireAlpha0;
+    }
     fs.positiveSteps = 0;
     ++fs.resets;
   }
   s_.ledger.fire += keBefore - after;
+}
+
+// FIRE 2.0's step back on P <= 0: spheres and walls move by `by` (= -dt/2) times their velocity, the
+// forces stay those of the position before (as in Guenole et al.). It is booked: the wall loads' work
+// over it and the change of stored energy go to the ledger (FIRE's column), which so stays closed.
+void Simulation::fire2StepBack_(double by) {
+  Impl& I = *impl_;
+  const bool movingWalls = s_.config.walls.mode == WallMode::StressControlled;
+  const double storedBefore = elasticEnergy_();
+  lanes_([&](int k) {
+    for (std::int32_t i = I.chunkBegin[k]; i < I.chunkBegin[k + 1]; ++i) s_.x[i] += s_.v[i] * by;
+  });
+  double work = 0;
+  if (movingWalls) {
+    const std::array<double, 6> oldPos = s_.walls.position;
+    for (int w = 0; w < 6; ++w) s_.walls.position[w] += by * s_.walls.velocity[w];
+    std::array<double, 6> loadNow{};
+    for (int w = 0; w < 6; ++w) {
+      loadNow[w] = wallLoad_(w, s_.time);
+      work += 0.5 * (s_.wallLoadPrev[w] + loadNow[w]) * (s_.walls.position[w] - oldPos[w]);
+    }
+    s_.wallLoadPrev = loadNow;
+    s_.ledger.wallWork += work;
+  }
+  s_.ledger.fire += work - (elasticEnergy_() - storedBefore);
 }
 
 void Simulation::restoreState(const State& state) {

@@ -29,28 +29,30 @@ std::uint64_t runHash(const Sample& s, const SimulationConfig& cfg, Executor* ex
 
 // Proves: with a fixed lane count the result is the same bit for bit on one thread (SerialExecutor)
 // and on a ThreadPool of 2, and the same again on a second identical run: 3000 steps of a sample
-// collapsing under its walls (frictionless FIRE and frictional mu = 0.5), lanes 2 and 4.
+// collapsing under its walls (frictionless and frictional mu = 0.5; FIRE and FIRE 2.0), lanes 2 and 4.
 TEST(Determinism, SameHashOnSerialExecutorAndThreadPoolAndOnRepeat) {
   const Sample s = test::hcpCube(6, 0.8, 4);
   SerialExecutor serial;
   ThreadPool pool(2);
-  for (double mu : {0.0, 0.5})
-    for (int lanes : {2, 4}) {
-      const auto cfg = relaxingConfig(lanes, mu);
-      const std::uint64_t a = runHash(s, cfg, &serial, 3000);
-      const std::uint64_t b = runHash(s, cfg, &pool, 3000);
-      const std::uint64_t c = runHash(s, cfg, &serial, 3000);
-      EXPECT_EQ(a, b) << "serial vs pool, mu = " << mu << ", lanes = " << lanes;
-      EXPECT_EQ(a, c) << "repeat, mu = " << mu << ", lanes = " << lanes;
-      if (lanes == 2) {
-        EXPECT_EQ(b, runHash(s, cfg, &pool, 3000)) << "repeat on the pool, mu = " << mu;
-        EXPECT_EQ(a, runHash(s, cfg, nullptr, 3000)) << "no executor (serial), mu = " << mu;
+  for (Relaxation method : {Relaxation::Fire, Relaxation::Fire2})
+    for (double mu : {0.0, 0.5})
+      for (int lanes : {2, 4}) {
+        const auto cfg = relaxingConfig(lanes, mu, method);
+        const std::uint64_t a = runHash(s, cfg, &serial, 3000);
+        const std::uint64_t b = runHash(s, cfg, &pool, 3000);
+        const std::uint64_t c = runHash(s, cfg, &serial, 3000);
+        EXPECT_EQ(a, b) << relaxationName(method) << " serial vs pool, mu = " << mu << ", lanes = " << lanes;
+        EXPECT_EQ(a, c) << relaxationName(method) << " repeat, mu = " << mu << ", lanes = " << lanes;
+        if (lanes == 2) {
+          EXPECT_EQ(b, runHash(s, cfg, &pool, 3000)) << "repeat on the pool, mu = " << mu;
+          EXPECT_EQ(a, runHash(s, cfg, nullptr, 3000)) << "no executor (serial), mu = " << mu;
+        }
       }
-    }
 }
 
 // Proves: the hash sees the state: another seed of the sample, one more step or another lane count
-// (a different summation order) gives another hash, so the equalities above are not vacuous.
+// (a different summation order) or FIRE 2.0 instead of FIRE gives another hash, so the equalities
+// above are not vacuous.
 TEST(Determinism, HashDistinguishesDifferentRuns) {
   const Sample s = test::hcpCube(6, 0.8, 4);
   const auto cfg = relaxingConfig(2, 0.0);
@@ -58,6 +60,7 @@ TEST(Determinism, HashDistinguishesDifferentRuns) {
   EXPECT_NE(a, runHash(s, cfg, nullptr, 2001));
   EXPECT_NE(a, runHash(test::hcpCube(6, 0.8, 5), cfg, nullptr, 2000));
   EXPECT_NE(a, runHash(s, relaxingConfig(3, 0.0), nullptr, 2000));
+  EXPECT_NE(a, runHash(s, relaxingConfig(2, 0.0, Relaxation::Fire2), nullptr, 2000));
 }
 
 struct RestoreCase {
@@ -111,6 +114,8 @@ INSTANTIATE_TEST_SUITE_P(
                       RestoreCase{"Local", Relaxation::Local, 0.0, Polydispersity::None, 0.0},
                       RestoreCase{"Fire", Relaxation::Fire, 0.0, Polydispersity::None, 0.0},
                       RestoreCase{"FireFriction", Relaxation::Fire, 0.5, Polydispersity::None, 0.0},
+                      RestoreCase{"Fire2", Relaxation::Fire2, 0.0, Polydispersity::None, 0.0},
+                      RestoreCase{"Fire2Friction", Relaxation::Fire2, 0.5, Polydispersity::None, 0.0},
                       RestoreCase{"PolyFire", Relaxation::Fire, 0.0, Polydispersity::Uniform, 0.0},
                       RestoreCase{"PolyViscous", Relaxation::Viscous, 0.0, Polydispersity::Uniform, 0.0},
                       RestoreCase{"PolyRestitution", Relaxation::Dashpot, 0.0, Polydispersity::Lognormal,

@@ -21,7 +21,8 @@ class RelaxationMethod : public ::testing::TestWithParam<Relaxation> {};
 //   - the wall stresses (contact force / face area) equal the target within 1%;
 //   - the energy books close: wall work = E_el + E_kin + dissipated within 1% (relativeImbalance);
 //   - nothing is NaN.
-// For every method: contact dashpots only, viscous, Cundall local damping, FIRE.
+// For every method: contact dashpots only, viscous, Cundall local damping, FIRE, FIRE 2.0 (whose step
+// back on P <= 0 is booked, so its books close too).
 TEST_P(RelaxationMethod, RelaxedAtPressureStressEqualsWallPressureAndBooksClose) {
   const Relaxation method = GetParam();
   const Sample s = test::hcpCube(7, 0.8, 21);
@@ -79,13 +80,13 @@ TEST_P(RelaxationMethod, RelaxedAtPressureStressEqualsWallPressureAndBooksClose)
   EXPECT_GT(e.dashpot, 0);
   EXPECT_EQ(e.viscous != 0, method == Relaxation::Viscous);
   EXPECT_EQ(e.local != 0, method == Relaxation::Local);
-  EXPECT_EQ(e.fire != 0, method == Relaxation::Fire);
+  EXPECT_EQ(e.fire != 0, method == Relaxation::Fire || method == Relaxation::Fire2);
   EXPECT_EQ(e.friction, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllMethods, RelaxationMethod,
                          ::testing::Values(Relaxation::Dashpot, Relaxation::Viscous, Relaxation::Local,
-                                           Relaxation::Fire),
+                                           Relaxation::Fire, Relaxation::Fire2),
                          [](const ::testing::TestParamInfo<Relaxation>& i) {
                            std::string n = relaxationName(i.param);
                            n[0] = static_cast<char>(std::toupper(n[0]));
@@ -116,6 +117,57 @@ TEST(RelaxationBooks, ImbalanceIsSecondOrderInDt) {
     report(std::string(relaxationName(method)) + ".imbalanceRatio", ratio);
     EXPECT_GT(ratio, 2.5) << relaxationName(method);
     EXPECT_LT(ratio, 6.0) << relaxationName(method);
+  }
+}
+
+// Proves: FIRE 2.0 has the same static states as FIRE. A packing relaxed by FIRE (L = 7, keep 0.8,
+// p R / Kn = 1e-4) and continued to 100x tighter tolerances is handed to FIRE 2.0 (same positions,
+// walls and velocities, in a new simulation with method fire2): it is at equilibrium there and stays
+// where it is -- packing fraction within 1e-4 (relative), sphere-sphere contacts within 1%, mean
+// elaston energy within 1%, every sphere within 1e-3 d of its place. A FIRE 2.0 that moved the state
+// (a wrong force sign in its kick, a step back that is not undone, a mixing that pushes along the
+// wrong direction) would fail. The other way (from FIRE 2.0's packing to FIRE) likewise.
+TEST(Fire2, SharesTheStaticStatesOfFire) {
+  const Sample s = test::hcpCube(7, 0.8, 21);
+  SimulationConfig cfg;
+  const double p = 1e-4 * cfg.material.kn / 0.5;
+  cfg.walls.setHydrostatic(p);
+  for (Relaxation from : {Relaxation::Fire, Relaxation::Fire2}) {
+    const Relaxation to = from == Relaxation::Fire ? Relaxation::Fire2 : Relaxation::Fire;
+    SimulationConfig a = cfg;
+    a.relaxation.method = from;
+    a.tolerances.unbalancedForce *= 0.01;
+    a.tolerances.kineticRatio *= 0.01;
+    a.tolerances.wallStress *= 0.01;
+    Simulation first(s, a, 21);
+    const RunResult r1 = first.relax();
+    ASSERT_EQ(r1.status, RunStatus::Converged) << r1.message;
+    // A new simulation started from the relaxed packing, relaxed with the other method.
+    const auto snap = first.snapshot();
+    Sample relaxed = s;
+    relaxed.positions = snap->positions;
+    relaxed.box = snap->observables.box;
+    SimulationConfig b = cfg;
+    b.relaxation.method = to;
+    Simulation second(relaxed, b, 21);
+    const RunResult r2 = second.relax();
+    ASSERT_EQ(r2.status, RunStatus::Converged) << r2.message;
+    const Observables &o1 = r1.final, &o2 = r2.final;
+    const std::string tag = std::string(relaxationName(from)) + "->" + relaxationName(to);
+    report(tag + ".steps", static_cast<double>(r2.steps));
+    report(tag + ".dPhiRel", o2.packingFraction / o1.packingFraction - 1);
+    const double e1 = o1.energy.elastic() / static_cast<double>(o1.contacts + o1.wallContacts);
+    const double e2 = o2.energy.elastic() / static_cast<double>(o2.contacts + o2.wallContacts);
+    report(tag + ".dMeanERel", e2 / e1 - 1);
+    EXPECT_NEAR(o2.packingFraction / o1.packingFraction, 1.0, 1e-4) << tag;
+    EXPECT_NEAR(static_cast<double>(o2.contacts) / static_cast<double>(o1.contacts), 1.0, 0.01) << tag;
+    EXPECT_NEAR(e2 / e1, 1.0, 0.01) << tag;
+    const auto snap2 = second.snapshot();
+    double maxMove = 0;
+    for (std::size_t i = 0; i < snap->positions.size(); ++i)
+      maxMove = std::max(maxMove, norm(snap2->positions[i] - snap->positions[i]));
+    report(tag + ".maxMove", maxMove);
+    EXPECT_LT(maxMove, 1e-3) << tag;
   }
 }
 

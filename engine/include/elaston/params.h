@@ -51,7 +51,8 @@ enum class Relaxation {
   Dashpot,  ///< contact dashpots only (the letter)
   Viscous,  ///< plus global viscous damping F -= c m v, c = 2 zeta omega0
   Local,    ///< plus Cundall local damping a_i *= 1 - lambda sign(F_i v_i)
-  Fire      ///< FIRE minimiser (Bitzek et al. 2006) on spheres and walls
+  Fire,     ///< FIRE minimiser (Bitzek et al. 2006) on spheres and walls, velocity Verlet
+  Fire2     ///< FIRE 2.0's rules (Guenole et al. 2020: delay, half step back on P <= 0) on velocity Verlet
 };
 const char* relaxationName(Relaxation r);
 
@@ -63,6 +64,16 @@ struct RelaxationParams {
   int fireNMin = 5;
   double fireFInc = 1.1, fireFDec = 0.5, fireAlpha0 = 0.1, fireFAlpha = 0.99;
   double fireDtMaxFactor = 3.0;  ///< dt_max = factor * dt0, [1, 10]
+  // FIRE 2.0 (Guenole et al. 2020) on the velocity Verlet step of FIRE (their semi-implicit Euler was
+  // built and dropped: its staggered velocities leave the energy books open by ~10%, see
+  // docs/performance.md); f_inc, f_dec and f_alpha are the fire* values above. On P <= 0 dt *= f_dec
+  // unless that goes below dt_min (and alpha = fire2Alpha0), except during the first fire2Delay steps
+  // of the run; then spheres and walls step back by dt/2 along their velocities and stop. After
+  // fire2Delay steps in a row with P > 0, dt grows to dt_max and alpha decays.
+  int fire2Delay = 20;             ///< N_delay, [0, 1000]
+  double fire2Alpha0 = 0.25;       ///< alpha_start, (0, 1)
+  double fire2DtMaxFactor = 3;     ///< dt_max = factor * dt0, [1, 20]; the paper's 10 blows up here
+  double fire2DtMinFactor = 0.02;  ///< dt_min = factor * dt0, (0, 1]
   /// Preloading (off when 0): if the target's p R / kn is below preloadLevel, relax() first assembles
   /// the packing at p R / kn = preloadLevel, then unloads in preloadStages geometric steps to the target,
   /// the intermediate stages relaxed to preloadTolerance only. A different protocol from the letter's

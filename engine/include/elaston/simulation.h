@@ -116,6 +116,7 @@ class Simulation {
   void book_(const detail::KickBooks& kb);
   void fireUpdate_(double power, double f2, double v2, double t2s, double w2, double wallF2, double wallV2,
                    double keBefore);
+  void fire2StepBack_(double by);
 
   State s_;
   std::unique_ptr<Impl> impl_;  // scratch buffers (lane force buffers), not part of the state
