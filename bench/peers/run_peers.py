@@ -238,17 +238,21 @@ def throughput_one(a, tools, n):
          str(pre), "--steps", str(steps)])
     wb = read_json(os.path.join(d, "workbench_throughput.json"))
     servo = run_lammps(lmp, d, "time", "lammps_time.log", ["-var", "steps", str(steps)])
+    static = run_lammps(lmp, d, "time", "lammps_static.log", ["-var", "steps", str(steps), "-var", "walls", "static"])
     fixed = run_lammps(lmp, d, "time", "lammps_fixed.log", ["-var", "steps", str(steps), "-var", "walls", "fixed"])
     N = wb["spheres"]
-    res = {"n": N, "steps": steps, "workbench": wb, "lammps_servo": servo, "lammps_fixed": fixed}
-    for k in ("lammps_servo", "lammps_fixed"):
+    res = {"n": N, "steps": steps, "workbench": wb, "lammps_servo": servo, "lammps_static": static,
+           "lammps_fixed": fixed}
+    for k in ("lammps_servo", "lammps_static", "lammps_fixed"):
         r = res[k]
         r["ns_per_particle_step"] = r["loop_seconds"] / (r["loop_steps"] * N) * 1e9
         r["pair_ns_per_particle_step"] = r["breakdown"].get("Pair", {}).get("seconds", float("nan")) / (
             r["loop_steps"] * N) * 1e9
-    log("  N %d (%d steps): workbench %.1f ns (%.1f no books) | LAMMPS servo walls %.1f ns, fixed walls %.1f ns per "
-        "particle-step" % (N, steps, wb["ns_per_particle_step"], wb["ns_per_particle_step_no_books"],
-                           res["lammps_servo"]["ns_per_particle_step"], res["lammps_fixed"]["ns_per_particle_step"]))
+    log("  N %d (%d steps): workbench %.1f ns (%.1f no books) | LAMMPS wall bodies %.1f ns, region walls standing "
+        "%.1f ns, fixed walls %.1f ns per particle-step" % (
+            N, steps, wb["ns_per_particle_step"], wb["ns_per_particle_step_no_books"],
+            res["lammps_servo"]["ns_per_particle_step"], res["lammps_static"]["ns_per_particle_step"],
+            res["lammps_fixed"]["ns_per_particle_step"]))
     return res
 
 
@@ -346,16 +350,18 @@ def tables(a, relax, thr, seed_ks):
     if thr:
         lines.append("\n## Throughput on the same relaxed packing (p R/Kn = %g, letter dynamics: contact dashpots, "
                      "stress-controlled walls; one thread, one MPI rank)\n" % a.throughput_pr)
-        lines.append("| N | steps | workbench ns/particle-step | without energy books | LAMMPS, servo walls (as relaxed) | "
-                     "LAMMPS, fixed flat walls | LAMMPS pair only | LAMMPS / workbench (servo) | (fixed walls, vs no books) | "
-                     "workbench M particle-steps/s | LAMMPS M particle-steps/s (servo / fixed) | LAMMPS time: Pair / Neigh / Modify |")
-        lines.append("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+        lines.append("| N | steps | workbench ns/particle-step | without energy books | LAMMPS, wall bodies (as relaxed) | "
+                     "LAMMPS, region walls standing | LAMMPS, fixed flat walls | LAMMPS pair only | LAMMPS / workbench "
+                     "(wall bodies) | (fixed walls, vs no books) | workbench M particle-steps/s | LAMMPS M particle-steps/s "
+                     "(wall bodies / fixed) | LAMMPS time (wall bodies): Pair / Neigh / Modify |")
+        lines.append("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
         for r in thr:
-            w, s, f = r["workbench"], r["lammps_servo"], r["lammps_fixed"]
+            w, s, f, st = r["workbench"], r["lammps_servo"], r["lammps_fixed"], r["lammps_static"]
             b = s["breakdown"]
-            lines.append("| %d | %d | %.1f | %.1f | %.1f | %.1f | %.1f | %.2fx | %.2fx | %.2f | %.2f / %.2f | %s / %s / %s %% |" % (
+            lines.append("| %d | %d | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.2fx | %.2fx | %.2f | %.2f / %.2f | %s / %s / %s %% |" % (
                 r["n"], r["steps"], w["ns_per_particle_step"], w["ns_per_particle_step_no_books"],
-                s["ns_per_particle_step"], f["ns_per_particle_step"], f["pair_ns_per_particle_step"],
+                s["ns_per_particle_step"], st["ns_per_particle_step"], f["ns_per_particle_step"],
+                f["pair_ns_per_particle_step"],
                 s["ns_per_particle_step"] / w["ns_per_particle_step"],
                 f["ns_per_particle_step"] / w["ns_per_particle_step_no_books"], 1e3 / w["ns_per_particle_step"],
                 1e3 / s["ns_per_particle_step"], 1e3 / f["ns_per_particle_step"],
