@@ -104,7 +104,8 @@ struct EnumNames {
 const EnumNames<Relaxation> kRelaxation{{{Relaxation::Fire, "fire"},
                                          {Relaxation::Dashpot, "dashpot"},
                                          {Relaxation::Viscous, "viscous"},
-                                         {Relaxation::Local, "local"}}};
+                                         {Relaxation::Local, "local"},
+                                         {Relaxation::Fire2, "fire2"}}};
 const EnumNames<WallMode> kWallMode{
     {{WallMode::StressControlled, "stress"}, {WallMode::Fixed, "fixed"}, {WallMode::None, "none"}}};
 const EnumNames<Polydispersity> kPoly{{{Polydispersity::None, "none"},
@@ -210,6 +211,14 @@ const std::vector<Field>& registry() {
     f.push_back(EL_NUM("relaxation.fireFAlpha", config.relaxation.fireFAlpha, "(0, 1]", "FIRE f_alpha"));
     f.push_back(EL_NUM("relaxation.fireDtMaxFactor", config.relaxation.fireDtMaxFactor, "[1, 10]",
                        "FIRE dt_max / dt0"));
+    f.push_back(
+        EL_INT("relaxation.fire2Delay", config.relaxation.fire2Delay, "[0, 1000]", "FIRE 2.0 N_delay"));
+    f.push_back(
+        EL_NUM("relaxation.fire2Alpha0", config.relaxation.fire2Alpha0, "(0, 1)", "FIRE 2.0 alpha_start"));
+    f.push_back(EL_NUM("relaxation.fire2DtMaxFactor", config.relaxation.fire2DtMaxFactor, "[1, 20]",
+                       "FIRE 2.0 dt_max / dt0"));
+    f.push_back(EL_NUM("relaxation.fire2DtMinFactor", config.relaxation.fire2DtMinFactor, "(0, 1]",
+                       "FIRE 2.0 dt_min / dt0"));
     f.push_back(EL_NUM("relaxation.preloadLevel", config.relaxation.preloadLevel, "[0, 0.1]",
                        "preload at this p R / Kn first (0: off)"));
     f.push_back(

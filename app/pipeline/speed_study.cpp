@@ -39,7 +39,8 @@ std::vector<SpeedVariant> speedVariants(const Experiment& base) {
     s.experiment.config.tolerances.unbalancedForce = tol;
     v.push_back(s);
   }
-  for (Relaxation m : {Relaxation::Fire, Relaxation::Dashpot, Relaxation::Viscous, Relaxation::Local}) {
+  for (Relaxation m :
+       {Relaxation::Fire, Relaxation::Fire2, Relaxation::Dashpot, Relaxation::Viscous, Relaxation::Local}) {
     if (m == base.config.relaxation.method) continue;
     SpeedVariant s{std::string("method ") + relaxationName(m),
                    std::string("relaxation.method=") + relaxationName(m), base, false};

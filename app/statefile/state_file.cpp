@@ -317,6 +317,10 @@ void relaxationFields(R& r, V& v) {
   v("fireAlpha0", r.fireAlpha0);
   v("fireFAlpha", r.fireFAlpha);
   v("fireDtMaxFactor", r.fireDtMaxFactor);
+  v("fire2Delay", r.fire2Delay);
+  v("fire2Alpha0", r.fire2Alpha0);
+  v("fire2DtMaxFactor", r.fire2DtMaxFactor);
+  v("fire2DtMinFactor", r.fire2DtMinFactor);
   v("preloadLevel", r.preloadLevel);
   v("preloadStages", r.preloadStages);
   v("preloadTolerance", r.preloadTolerance);

@@ -116,6 +116,10 @@ inline void expectSameConfig(const SimulationConfig& a, const SimulationConfig& 
   ELASTON_SAME(relaxation.fireFDec);
   ELASTON_SAME(relaxation.fireAlpha0);
   ELASTON_SAME(relaxation.fireFAlpha);
+  ELASTON_SAME(relaxation.fire2Delay);
+  ELASTON_SAME(relaxation.fire2Alpha0);
+  ELASTON_SAME(relaxation.fire2DtMaxFactor);
+  ELASTON_SAME(relaxation.fire2DtMinFactor);
   ELASTON_SAME(relaxation.fireDtMaxFactor);
   ELASTON_SAME(relaxation.preloadLevel);
   ELASTON_SAME(relaxation.preloadStages);

@@ -49,6 +49,10 @@ State exoticState(double mu, bool exactBooks) {
   c.relaxation.fireAlpha0 = 0.12;
   c.relaxation.fireFAlpha = 0.98;
   c.relaxation.fireDtMaxFactor = 4.5;
+  c.relaxation.fire2Delay = 17;
+  c.relaxation.fire2Alpha0 = 0.3;
+  c.relaxation.fire2DtMaxFactor = 2.5;
+  c.relaxation.fire2DtMinFactor = 0.05;
   c.relaxation.preloadLevel = 1e-3;
   c.relaxation.preloadStages = 4;
   c.relaxation.preloadTolerance = 2e-2;
@@ -245,13 +249,13 @@ constexpr std::size_t fieldCount() {
 // Proves: the engine's serialised structs have exactly the fields state_file.cpp writes and reads.
 TEST(StateFileGuard, EngineStructsHaveOnlyTheSerialisedFields) {
   static_assert(fieldCount<Vec3>() == 3, "the field counter works");
-  ELASTON_GUARD(SimulationConfig, 336, 5);
+  ELASTON_GUARD(SimulationConfig, 368, 5);
   ELASTON_GUARD(Material, 64, 8);
   ELASTON_GUARD(WallControl, 64, 6);
-  ELASTON_GUARD(RelaxationParams, 96, 12);
+  ELASTON_GUARD(RelaxationParams, 128, 16);
   ELASTON_GUARD(Tolerances, 40, 5);
   ELASTON_GUARD(IntegrationParams, 72, 8);
-  ELASTON_GUARD(State, 1464, 25);
+  ELASTON_GUARD(State, 1496, 25);
   ELASTON_GUARD(NeighborList, 296, 7);
   ELASTON_GUARD(WallState, 272, 7);
   ELASTON_GUARD(FireState, 24, 3);
