@@ -8,10 +8,10 @@
 //       id radius and, per wall fix (fix wall/gran/region ... contacts), the contact flag, the force on
 //       the wall along the wall's axis and the sphere-wall separation along it.
 //
-//   peers_compare ks A.csv B.csv [--walls yes|no]
-//       Two-sample Kolmogorov-Smirnov distance between the normal forces of two contact files, raw and
-//       normalised (f = F / <F> of each file). Sphere-sphere contacts only, as `elaston analyze` fits
-//       them, unless --walls yes. Prints one JSON line.
+//   peers_compare ks A.csv[,A2.csv,...] B.csv[,B2.csv,...] [--walls yes|no]
+//       Two-sample Kolmogorov-Smirnov distance between the normal forces of two contact files (or two
+//       pooled lists), raw and normalised (f = F / <F> of each file). Sphere-sphere contacts only, as
+//       `elaston analyze` fits them, unless --walls yes. Prints one JSON line.
 //
 //   peers_compare fit CONTACTS.csv --out DIR
 //       Fallback while `elaston analyze` is not built: unbinned maximum-likelihood Bose-Einstein and
@@ -236,17 +236,36 @@ double mean(const std::vector<double>& v) {
   return s / static_cast<double>(v.size());
 }
 
+// Forces of one side of a KS comparison: a file, or a comma-separated list of files pooled. The
+// normalised forces f = F / <F> are normalised per file before pooling.
+void poolForces(const std::string& list, bool walls, std::vector<double>& raw, std::vector<double>& norm) {
+  std::stringstream ss(list);
+  for (std::string file; std::getline(ss, file, ',');) {
+    if (file.empty()) continue;
+    const auto f = readCsvColumn(file, "force", walls);
+    if (f.empty()) throw std::runtime_error("ks: " + file + " has no contact rows");
+    const double m = mean(f);
+    for (double x : f) {
+      raw.push_back(x);
+      norm.push_back(x / m);
+    }
+  }
+}
+
 int ks(const std::vector<std::string>& files, bool walls) {
-  if (files.size() != 2) throw std::runtime_error("ks takes two contact files");
-  const auto a = readCsvColumn(files[0], "force", walls), b = readCsvColumn(files[1], "force", walls);
-  if (a.empty() || b.empty()) throw std::runtime_error("ks: a contact file has no rows");
+  if (files.size() != 2)
+    throw std::runtime_error("ks takes two contact files (or two comma-separated lists)");
+  std::vector<double> a, b, na, nb;
+  poolForces(files[0], walls, a, na);
+  poolForces(files[1], walls, b, nb);
   const double ma = mean(a), mb = mean(b);
-  std::vector<double> na(a), nb(b);
-  for (double& x : na) x /= ma;
-  for (double& x : nb) x /= mb;
+  // The classical two-sample 5% critical value 1.358 sqrt((n1 + n2) / (n1 n2)) assumes independent
+  // values; contacts of one packing are correlated, so it is a lower bound on the real scatter.
+  const double n1 = static_cast<double>(a.size()), n2 = static_cast<double>(b.size());
   std::printf(
-      "{\"n1\": %zu, \"n2\": %zu, \"mean1\": %.10g, \"mean2\": %.10g, \"ks_raw\": %.6g, \"ks_norm\": %.6g}\n",
-      a.size(), b.size(), ma, mb, ks2(a, b), ks2(na, nb));
+      "{\"n1\": %zu, \"n2\": %zu, \"mean1\": %.10g, \"mean2\": %.10g, \"ks_raw\": %.6g, \"ks_norm\": %.6g, "
+      "\"ks_iid_crit95\": %.6g}\n",
+      a.size(), b.size(), ma, mb, ks2(a, b), ks2(na, nb), 1.358 * std::sqrt((n1 + n2) / (n1 * n2)));
   return 0;
 }
 
@@ -283,7 +302,7 @@ int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help") {
     std::fprintf(argc < 2 ? stderr : stdout,
                  "usage: peers_compare import-lammps --pairs F --spheres F --kn KN --out CSV\n"
-                 "       peers_compare ks A.csv B.csv [--walls yes|no]\n"
+                 "       peers_compare ks A.csv[,A2.csv..] B.csv[,B2.csv..] [--walls yes|no]\n"
                  "       peers_compare fit CONTACTS.csv --out DIR\n");
     return argc < 2 ? 2 : 0;
   }

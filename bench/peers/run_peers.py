@@ -321,9 +321,10 @@ def tables(a, relax, thr, seed_ks):
                     fmt_ms([r["workbench_fire"]["packing_fraction"] for r in rs])))
         lines.append("\n## Force distributions: the two codes against the spread over seeds\n")
         lines.append("| p R/Kn | KS(workbench, LAMMPS) same sample, F | same, f = F/<F> | KS between seeds, workbench, F | "
-                     "between seeds, LAMMPS, F | between seeds, f (both codes) | beta: workbench - LAMMPS | "
-                     "beta: sd over seeds | beta: fit error | mu: workbench - LAMMPS | preferred law by AICc (workbench / LAMMPS) |")
-        lines.append("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+                     "between seeds, LAMMPS, F | workbench seed i vs LAMMPS seed j != i, F | between seeds, f (both codes) | "
+                     "KS pooled seeds, F / f (iid 5% level) | beta: workbench - LAMMPS | beta: sd over seeds | "
+                     "beta: fit error | mu: workbench - LAMMPS | preferred law by AICc (workbench / LAMMPS) |")
+        lines.append("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
         for pr in a.pressures:
             rs = [r for r in relax if r["pr"] == pr]
             if not rs:
@@ -339,10 +340,14 @@ def tables(a, relax, thr, seed_ks):
             errs = [r["fit_workbench"]["beta_err"] for r in rs] + [r["fit_lammps"]["beta_err"] for r in rs]
             pref = "%s / %s" % (",".join(sorted(set(r["fit_workbench"].get("preferred", "") or "?" for r in rs))),
                                 ",".join(sorted(set(r["fit_lammps"].get("preferred", "") or "?" for r in rs))))
-            lines.append("| %g | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            pooled = sk.get("pooled")
+            pooled_txt = ("%.3f / %.3f (%.3f)" % (pooled["ks_raw"], pooled["ks_norm"], pooled["ks_iid_crit95"])
+                          if pooled else "n/a")
+            lines.append("| %g | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 pr, fmt_ms([r["ks"]["ks_raw"] for r in rs], "%.3f"), fmt_ms([r["ks"]["ks_norm"] for r in rs], "%.3f"),
                 fmt_ms(sk.get("workbench_raw", []), "%.3f"), fmt_ms(sk.get("lammps_raw", []), "%.3f"),
-                fmt_ms(sk.get("workbench_norm", []) + sk.get("lammps_norm", []), "%.3f"),
+                fmt_ms(sk.get("cross_raw", []), "%.3f"),
+                fmt_ms(sk.get("workbench_norm", []) + sk.get("lammps_norm", []), "%.3f"), pooled_txt,
                 fmt_ms(dbeta, "%.3f"), ("%.3f" % statistics.mean(sd_b)) if sd_b else "n/a",
                 fmt_ms(errs, "%.3f").split(" ")[0], fmt_ms(dmu, "%.2g"), pref))
         src = sorted(set(r["fit_workbench"]["source"] for r in relax))
@@ -371,16 +376,26 @@ def tables(a, relax, thr, seed_ks):
 
 
 def seed_spread(compare, relax, pressures):
-    """KS distances between the force distributions of different seeds (same code, same pressure)."""
+    """KS distances between the force distributions of different seeds: within each code, and across the
+    codes (workbench seed i against LAMMPS seed j != i); and the two codes' seeds pooled."""
     out = {}
+    wname, lname = "workbench_contacts.csv", "lammps_contacts.csv"
     for pr in pressures:
         rs = [r for r in relax if r["pr"] == pr]
-        d = {"workbench_raw": [], "workbench_norm": [], "lammps_raw": [], "lammps_norm": []}
+        d = {"workbench_raw": [], "workbench_norm": [], "lammps_raw": [], "lammps_norm": [], "cross_raw": [],
+             "cross_norm": []}
         for r1, r2 in itertools.combinations(rs, 2):
-            for code, name in (("workbench", "workbench_contacts.csv"), ("lammps", "lammps_contacts.csv")):
+            for code, name in (("workbench", wname), ("lammps", lname)):
                 k = ks_distance(compare, os.path.join(r1["dir"], name), os.path.join(r2["dir"], name))
                 d[code + "_raw"].append(k["ks_raw"])
                 d[code + "_norm"].append(k["ks_norm"])
+            for x, y in ((r1, r2), (r2, r1)):
+                k = ks_distance(compare, os.path.join(x["dir"], wname), os.path.join(y["dir"], lname))
+                d["cross_raw"].append(k["ks_raw"])
+                d["cross_norm"].append(k["ks_norm"])
+        if rs:
+            d["pooled"] = ks_distance(compare, ",".join(os.path.join(r["dir"], wname) for r in rs),
+                                      ",".join(os.path.join(r["dir"], lname) for r in rs))
         out[pr] = d
     return out
 
