@@ -412,8 +412,8 @@ def main():
     ap.add_argument("--max-steps", type=int, default=3000000)
     ap.add_argument("--sizes", default="1000,10000,100000")
     ap.add_argument("--throughput-pr", type=float, default=1e-4)
-    ap.add_argument("--steps", default="", help="timed steps per size, e.g. 5000,1000,200")
-    ap.add_argument("--pre-steps", default="", help="pre-relaxation cap per size, e.g. 100000,30000,4000")
+    ap.add_argument("--steps", default="", help="timed steps per size (default 10000,2000,300 for 1e3,1e4,1e5)")
+    ap.add_argument("--pre-steps", default="", help="pre-relaxation cap per size (default 100000,30000,8000)")
     ap.add_argument("--no-throughput", action="store_true")
     ap.add_argument("--no-relax", action="store_true")
     ap.add_argument("--no-fire", dest="fire", action="store_false", help="skip the workbench's FIRE runs")
@@ -424,8 +424,8 @@ def main():
     a.pressures = [float(x) for x in a.pressures.split(",") if x]
     a.seeds = [int(x) for x in a.seeds.split(",") if x]
     sizes = [int(float(x)) for x in a.sizes.split(",") if x]
-    steps = [int(x) for x in a.steps.split(",") if x] or [{1000: 5000, 10000: 1000}.get(n, 200) for n in sizes]
-    pre = [int(x) for x in a.pre_steps.split(",") if x] or [{1000: 100000, 10000: 30000}.get(n, 4000) for n in sizes]
+    steps = [int(x) for x in a.steps.split(",") if x] or [{1000: 10000, 10000: 2000}.get(n, 300) for n in sizes]
+    pre = [int(x) for x in a.pre_steps.split(",") if x] or [{1000: 100000, 10000: 30000}.get(n, 8000) for n in sizes]
     a.steps_for = lambda n: steps[sizes.index(n)]
     a.pre_for = lambda n: pre[sizes.index(n)]
 
