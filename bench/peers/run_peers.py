@@ -372,6 +372,10 @@ def tables(a, relax, thr, seed_ks):
                 1e3 / s["ns_per_particle_step"], 1e3 / f["ns_per_particle_step"],
                 b.get("Pair", {}).get("percent", float("nan")), b.get("Neigh", {}).get("percent", float("nan")),
                 b.get("Modify", {}).get("percent", float("nan"))))
+        lm = thr[0]["lammps_servo"]
+        lines.append("\n(LAMMPS: %s MPI task(s) x %s OpenMP thread(s), as its log says; workbench: one lane, no "
+                     "executor. ns per particle-step = loop seconds / (steps x spheres))" % (
+                         lm.get("mpi_tasks", "?"), lm.get("omp_threads", "?")))
     return "\n".join(lines)
 
 
