@@ -11,3 +11,4 @@ endfunction()
 
 elaston_charts_test(test_chart_style)
 elaston_charts_test(test_figure_renderer)
+elaston_charts_test(test_histogram_chart)

@@ -4,6 +4,8 @@ add_library(elaston_charts STATIC
   chart_style.cpp
   figure_chart.cpp
   qtcharts_figure_renderer.cpp
+  fit_curves.cpp
+  histogram_chart.cpp
 )
 target_include_directories(elaston_charts PUBLIC ${PROJECT_SOURCE_DIR}/widgets)
 target_link_libraries(elaston_charts

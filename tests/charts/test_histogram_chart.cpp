@@ -1,0 +1,206 @@
+// HistogramChart: axis modes keep the data and swap the axis types, updates are replace()s, fitted
+// curves come from the stats fits, export goes through the renderer.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QChartView>
+#include <QElapsedTimer>
+#include <QImage>
+#include <QLogValueAxis>
+#include <QSvgRenderer>
+#include <QTemporaryDir>
+#include <QToolButton>
+#include <QValueAxis>
+#include <cmath>
+
+#include "charts/histogram_chart.h"
+#include "charts_test_data.h"
+#include "charts_test_util.h"
+#include "elaston/stats/histogram_fit.h"
+#include "elaston/stats/model_comparison.h"
+
+using namespace elaston;
+using charts::AxisMode;
+using charts::HistogramChart;
+
+namespace {
+
+QAbstractAxis::AxisType typeOf(QAbstractAxis* a) {
+  return a ? a->type() : QAbstractAxis::AxisTypeNoAxis;
+}
+
+int positiveCount(const std::vector<double>& v) {
+  int n = 0;
+  for (double x : v) n += x > 0.0 ? 1 : 0;
+  return n;
+}
+
+void saveGrab(QWidget& w, const char* name) {
+  const QByteArray dir = qgetenv("ELASTON_CHARTS_TEST_OUT");
+  if (!dir.isEmpty()) w.grab().save(QString::fromLocal8Bit(dir) + u'/' + QString::fromLatin1(name));
+}
+
+}  // namespace
+
+TEST(HistogramChart, AxisModesKeepTheDataAndSwapTheAxisTypes) {
+  HistogramChart w;
+  w.resize(800, 520);
+  w.show();
+  // Five bins, one empty (density 0): drawn on linear axes, left out (not lost) on a log axis.
+  const std::vector<double> x = {0.1, 0.3, 0.5, 0.7, 0.9}, y = {2.0, 1.0, 0.0, 0.25, 0.125},
+                            e = {0.2, 0.1, 0.0, 0.05, 0.04};
+  w.setHistogramData(x, y, e);
+  w.setCurve("law", {0.05, 0.5, 1.0}, {3.0, 0.5, 0.1});
+  QApplication::processEvents();
+  ASSERT_EQ(w.axisMode(), AxisMode::LinLog);  // the default: the letter's figures
+  EXPECT_EQ(typeOf(w.chart()->xAxis()), QAbstractAxis::AxisTypeValue);
+  EXPECT_EQ(typeOf(w.chart()->yAxis()), QAbstractAxis::AxisTypeLogValue);
+  EXPECT_EQ(w.chart()->xySeries(0)->count(), 4);
+
+  int modeChanges = 0;
+  QObject::connect(&w, &HistogramChart::axisModeChanged, [&](AxisMode) { ++modeChanges; });
+  w.modeButton(AxisMode::Linear)->click();  // the switch above the chart
+  EXPECT_EQ(w.axisMode(), AxisMode::Linear);
+  EXPECT_EQ(typeOf(w.chart()->xAxis()), QAbstractAxis::AxisTypeValue);
+  EXPECT_EQ(typeOf(w.chart()->yAxis()), QAbstractAxis::AxisTypeValue);
+  EXPECT_EQ(w.chart()->xySeries(0)->count(), 5);
+  EXPECT_EQ(w.chart()->errorBarCount(0), 4);
+
+  w.setAxisMode(AxisMode::LogLog);
+  EXPECT_TRUE(w.modeButton(AxisMode::LogLog)->isChecked());
+  EXPECT_EQ(typeOf(w.chart()->xAxis()), QAbstractAxis::AxisTypeLogValue);
+  EXPECT_EQ(typeOf(w.chart()->yAxis()), QAbstractAxis::AxisTypeLogValue);
+  EXPECT_EQ(w.chart()->xySeries(0)->count(), 4);
+  EXPECT_EQ(w.chart()->xySeries(1)->count(), 3);
+  EXPECT_EQ(modeChanges, 2);
+  QApplication::processEvents();
+  saveGrab(w, "histogram_modes_loglog.png");
+
+  w.setAxisMode(AxisMode::Linear);
+  const auto& spec = w.chart()->figureSpec();
+  ASSERT_EQ(spec.series.size(), 2u);
+  EXPECT_EQ(spec.series[0].x, x);
+  EXPECT_EQ(spec.series[0].y, y);
+  EXPECT_EQ(spec.series[0].yError, e);
+  EXPECT_EQ(w.chart()->xySeries(0)->count(), 5);
+  EXPECT_EQ(w.chart()->xySeries(0)->at(2), QPointF(0.5, 0.0));
+  EXPECT_EQ(w.figureSpec().xScale, pipeline::AxisScale::Linear);
+  EXPECT_EQ(w.figureSpec().yScale, pipeline::AxisScale::Linear);
+}
+
+TEST(HistogramChart, UpdatesReplaceTheSeriesInPlace) {
+  HistogramChart w;
+  w.resize(640, 420);
+  w.show();
+  const auto energies = charts_test::boseEinsteinEnergies(5000);
+  w.setHistogram(charts_test::energyHistogram(energies));
+  QXYSeries* s = w.chart()->xySeries(0);
+  int replaced = 0, added = 0;
+  QObject::connect(s, &QXYSeries::pointsReplaced, [&] { ++replaced; });
+  QObject::connect(s, &QXYSeries::pointAdded, [&](int) { ++added; });
+  for (int k = 1; k <= 3; ++k) {
+    const auto h =
+        charts_test::energyHistogram(charts_test::boseEinsteinEnergies(1000 * k, 100 + k), 20 + 10 * k);
+    w.setHistogram(h);
+    EXPECT_EQ(w.chart()->xySeries(0), s) << "the series must be kept, not recreated";
+    std::vector<double> d;
+    for (std::size_t i = 0; i < h.size(); ++i) d.push_back(h.density(i));
+    EXPECT_EQ(s->count(), positiveCount(d));  // lin-log: empty bins left out
+  }
+  EXPECT_EQ(replaced, 3);
+  EXPECT_EQ(added, 0);
+}
+
+TEST(HistogramChart, FittedLawsFromTheStatsFits) {
+  HistogramChart w;
+  w.resize(800, 520);
+  w.setLabels("Elastic energy per contact", "E", "P(E)");
+  const auto energies = charts_test::boseEinsteinEnergies(20000);
+  const auto h = charts_test::energyHistogram(energies);
+  w.setHistogram(h);
+  const auto be = stats::fitHistogram(h, stats::ModelKind::BoseEinstein);
+  const auto mb = stats::fitHistogram(h, stats::ModelKind::MaxwellBoltzmann);
+  ASSERT_TRUE(be.ok) << be.message;
+  ASSERT_TRUE(mb.ok) << mb.message;
+  w.setFitCurves(be, mb);
+  EXPECT_EQ(w.curveNames(), (std::vector<std::string>{HistogramChart::kBoseEinsteinCurve,
+                                                      HistogramChart::kMaxwellBoltzmannCurve}));
+  const auto& spec = w.chart()->figureSpec();
+  // The BE curve is A P_BE(E): at E = 1 (about five bins in) it is within a few percent of the histogram.
+  const auto& c = spec.series[1];
+  std::size_t k = 0;
+  while (c.x[k] < 1.0) ++k;
+  const double expected = be.amplitude * stats::BoseEinsteinEnergy(be.beta, be.mu).pdf(c.x[k]);
+  EXPECT_NEAR(c.y[k], expected, 1e-12 * expected);
+  std::size_t bin = 0;
+  while (h.upperEdge(bin) < c.x[k]) ++bin;
+  EXPECT_NEAR(c.y[k], h.density(bin), 0.1 * h.density(bin));
+  // Curves are sampled in ln E too: on log-log axes they reach well below the first bin centre.
+  w.setAxisMode(AxisMode::LogLog);
+  EXPECT_GT(w.chart()->xySeries(1)->count(), 150);
+  EXPECT_LT(w.chart()->xySeries(1)->at(0).x(), 0.5 * h.center(0));
+
+  // The unbinned fits in the same way (normalised laws); a failed fit removes its curve.
+  w.setFitCurves(stats::compareModels(energies));
+  EXPECT_EQ(w.curveNames().size(), 2u);
+  stats::HistogramFit failed = mb;
+  failed.ok = false;
+  w.setFitCurves(be, failed);
+  EXPECT_EQ(w.curveNames(), std::vector<std::string>{HistogramChart::kBoseEinsteinCurve});
+  w.setFitCurves(be, mb);
+  w.show();
+  QApplication::processEvents();
+  saveGrab(w, "histogram_widget_loglog.png");
+  w.setAxisMode(AxisMode::LinLog);
+  QApplication::processEvents();
+  saveGrab(w, "histogram_widget_linlog.png");
+}
+
+TEST(HistogramChart, ExportsThroughTheRenderer) {
+  QTemporaryDir tmp;
+  const QByteArray keep = qgetenv("ELASTON_CHARTS_TEST_OUT");
+  const QString dir = keep.isEmpty() ? tmp.path() : QString::fromLocal8Bit(keep);
+  HistogramChart w;
+  w.setLabels("Contact energies (BE sample, n = 20000)", "E", "P(E)");
+  const auto energies = charts_test::boseEinsteinEnergies(20000);
+  const auto h = charts_test::energyHistogram(energies);
+  w.setHistogram(h);
+  w.setFitCurves(stats::fitHistogram(h, stats::ModelKind::BoseEinstein),
+                 stats::fitHistogram(h, stats::ModelKind::MaxwellBoltzmann));
+  for (AxisMode m : {AxisMode::Linear, AxisMode::LinLog, AxisMode::LogLog}) {
+    w.setAxisMode(m);
+    const QString base = dir + "/histogram_" + charts::toString(m);
+    w.exportFigure((base + ".png").toStdString(), (base + ".svg").toStdString(), 900, 600);
+    const QImage im(base + ".png");
+    ASSERT_EQ(im.size(), QSize(900, 600)) << base.toStdString();
+    // The histogram's colour (palette 0) and the BE curve's (palette 1) are in the figure.
+    EXPECT_GT(charts_test::countNear(im, w.chart()->seriesColor(0)), 100);
+    EXPECT_GT(charts_test::countTinted(im, w.chart()->seriesColor(1)), 100);
+    QSvgRenderer svg(base + ".svg");
+    EXPECT_TRUE(svg.isValid());
+    EXPECT_EQ(svg.viewBox(), QRect(0, 0, 900, 600));
+  }
+}
+
+TEST(HistogramChart, UpdatesAreCheapEnoughForALiveView) {
+  HistogramChart w;
+  w.resize(800, 520);
+  w.show();
+  QApplication::processEvents();
+  std::vector<stats::Histogram> hs;
+  for (int k = 0; k < 10; ++k)
+    hs.push_back(charts_test::energyHistogram(charts_test::boseEinsteinEnergies(4000, 50 + k), 200));
+  const auto fitBe = stats::fitHistogram(hs[0], stats::ModelKind::BoseEinstein);
+  const auto fitMb = stats::fitHistogram(hs[0], stats::ModelKind::MaxwellBoltzmann);
+  QElapsedTimer timer;
+  timer.start();
+  for (const auto& h : hs) {
+    w.setHistogram(h);
+    w.setFitCurves(fitBe, fitMb);
+    w.chartView()->viewport()->repaint();  // draw it, as the screen would
+  }
+  const double perUpdateMs = static_cast<double>(timer.elapsed()) / static_cast<double>(hs.size());
+  // A few updates a second need well under 100 ms each (measured: a few ms on 2 loaded cores).
+  EXPECT_LT(perUpdateMs, 100.0);
+  RecordProperty("ms_per_update", std::to_string(perUpdateMs));
+}
