@@ -6,6 +6,7 @@ add_library(elaston_charts STATIC
   qtcharts_figure_renderer.cpp
   fit_curves.cpp
   histogram_chart.cpp
+  fit_table.cpp
 )
 target_include_directories(elaston_charts PUBLIC ${PROJECT_SOURCE_DIR}/widgets)
 target_link_libraries(elaston_charts
