@@ -7,6 +7,7 @@ add_library(elaston_charts STATIC
   fit_curves.cpp
   histogram_chart.cpp
   fit_table.cpp
+  sweep_chart.cpp
 )
 target_include_directories(elaston_charts PUBLIC ${PROJECT_SOURCE_DIR}/widgets)
 target_link_libraries(elaston_charts
