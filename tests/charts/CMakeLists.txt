@@ -10,6 +10,7 @@ function(elaston_charts_test name)
 endfunction()
 
 elaston_charts_test(test_chart_style)
+elaston_charts_test(test_figure_chart)
 elaston_charts_test(test_figure_renderer)
 elaston_charts_test(test_histogram_chart)
 elaston_charts_test(test_fit_table)

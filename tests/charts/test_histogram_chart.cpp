@@ -18,6 +18,7 @@
 #include "charts_test_util.h"
 #include "elaston/stats/histogram_fit.h"
 #include "elaston/stats/model_comparison.h"
+#include "elaston/stats/sampling.h"
 
 using namespace elaston;
 using charts::AxisMode;
@@ -203,4 +204,35 @@ TEST(HistogramChart, UpdatesAreCheapEnoughForALiveView) {
   // A few updates a second need well under 100 ms each (measured: a few ms on 2 loaded cores).
   EXPECT_LT(perUpdateMs, 100.0);
   RecordProperty("ms_per_update", std::to_string(perUpdateMs));
+}
+
+TEST(HistogramChart, ForceHistogramWithTheLettersForceFit) {
+  const double kn = 1e4;
+  const auto energies = charts_test::boseEinsteinEnergies(20000);
+  const auto forces = stats::forcesFromEnergies(energies, kn);
+  stats::HistogramOptions o;
+  o.bins = 50;
+  o.lo = 0.0;
+  const auto fh = stats::Histogram::fromData(forces, o);
+  const auto eh = charts_test::energyHistogram(energies);
+  const auto be = stats::fitLetterProcedure(fh, eh, stats::ModelKind::BoseEinstein, kn);
+  const auto mb = stats::fitLetterProcedure(fh, eh, stats::ModelKind::MaxwellBoltzmann, kn);
+  ASSERT_TRUE(be.forceFit.ok) << be.forceFit.message;
+  HistogramChart w;
+  w.setLabels("Contact forces", "F", "P(F)");
+  w.setHistogram(fh, "forces");
+  EXPECT_THROW(w.setFitCurves(be.forceFit, mb.forceFit), std::invalid_argument);  // a force law needs kn
+  w.setFitCurves(be.forceFit, mb.forceFit, kn);
+  ASSERT_EQ(w.curveNames().size(), 2u);
+  // A P_F(F) of the fitted force law, near the histogram where the data are dense.
+  const auto& c = w.chart()->figureSpec().series[1];
+  const stats::BoseEinsteinForce law(stats::BoseEinsteinEnergy(be.forceFit.beta, be.forceFit.mu), kn);
+  const double fMean = law.mean();
+  std::size_t k = 0;
+  while (c.x[k] < fMean) ++k;
+  EXPECT_NEAR(c.y[k], be.forceFit.amplitude * law.pdf(c.x[k]), 1e-12 * c.y[k]);
+  std::size_t bin = 0;
+  while (fh.upperEdge(bin) < c.x[k]) ++bin;
+  EXPECT_NEAR(c.y[k], fh.density(bin), 0.1 * fh.density(bin));
+  EXPECT_EQ(w.chart()->figureSpec().series[0].name, "forces");
 }
