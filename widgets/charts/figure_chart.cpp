@@ -153,7 +153,11 @@ FigureChart::FigureChart(QGraphicsItem* parent) : QChart(parent) {
   restyle();
 }
 
-FigureChart::~FigureChart() = default;
+FigureChart::~FigureChart() {
+  // ~QChart still removes series and axes, which can signal a new plot area: by then this class's members
+  // are gone, so its handlers must not run.
+  disconnect(this, nullptr, this, nullptr);
+}
 
 void FigureChart::validate(const FigureSeries& s) const {
   if (s.x.size() != s.y.size()) {
