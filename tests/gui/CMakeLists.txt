@@ -1,0 +1,18 @@
+# The workbench window (widgets/window), labelled "gui;render". It shows the VTK view, so it needs an X
+# server: main() re-executes under xvfb-run when there is no DISPLAY (scripts/test.sh also runs ctest
+# under xvfb-run then). Listing the tests (gtest_discover_tests, at build time) touches no display.
+# Under ThreadSanitizer, run with TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp (see there).
+if(NOT TARGET elaston_window)
+  return()
+endif()
+
+add_executable(test_workbench test_workbench.cpp gui_main.cpp)
+target_link_libraries(test_workbench PRIVATE elaston_window elaston_warnings Qt6::Test Qt6::Svg GTest::gtest)
+target_include_directories(test_workbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_workbench PRIVATE
+  ELASTON_GUI_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baseline"
+  ELASTON_GUI_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/images")
+set(tsan_env "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp halt_on_error=1 second_deadlock_stack=1")
+gtest_discover_tests(test_workbench
+  PROPERTIES LABELS "gui;render" TIMEOUT 600 ENVIRONMENT "${tsan_env}"
+  DISCOVERY_TIMEOUT 60)

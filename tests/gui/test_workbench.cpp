@@ -1,0 +1,493 @@
+// The workbench window end to end, on screen (Xvfb): start-up sample, a small sample run to equilibrium
+// with finite fits on the charts, live pressure changes, rebuilds, exports, save and open, a screenshot
+// against a committed baseline, the 3D view with its colour bar, the GUI's event-loop latency while 1e4
+// spheres are simulated, clean shutdown mid-run, refused values, and a sweep run from the window.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QImage>
+#include <QLineEdit>
+#include <QSignalSpy>
+#include <QSvgRenderer>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "charts/fit_table.h"
+#include "charts/histogram_chart.h"
+#include "charts/sweep_chart.h"
+#include "elaston/sample.h"
+#include "elaston/view3d/force_network_view.h"
+#include "pipeline/files.h"
+#include "window/control_panel.h"
+#include "window/main_window.h"
+#include "window/session_controller.h"
+
+using namespace elaston;
+using namespace elaston::window;
+
+namespace {
+
+// Pixel helpers
+// -----------------------------------------------------------------------------------------------
+
+int distinctColours(const QImage& in) {
+  const QImage img = in.convertToFormat(QImage::Format_RGB32);
+  QSet<int> c;
+  for (int y = 0; y < img.height(); ++y) {
+    const auto* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
+    for (int x = 0; x < img.width(); ++x)
+      c.insert(((qRed(line[x]) >> 3) << 10) | ((qGreen(line[x]) >> 3) << 5) | (qBlue(line[x]) >> 3));
+  }
+  return static_cast<int>(c.size());
+}
+
+int countNear(const QImage& in, const std::array<double, 3>& rgb01, const std::array<double, 4>& region,
+              double tol = 28) {
+  const QImage img = in.convertToFormat(QImage::Format_RGB32);
+  const int x0 = static_cast<int>(region[0] * img.width()), x1 = static_cast<int>(region[2] * img.width());
+  const int y0 = static_cast<int>((1 - region[3]) * img.height()),
+            y1 = static_cast<int>((1 - region[1]) * img.height());
+  int n = 0;
+  for (int y = std::max(0, y0); y < std::min(img.height(), y1); ++y) {
+    const auto* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
+    for (int x = std::max(0, x0); x < std::min(img.width(), x1); ++x) {
+      const double dr = qRed(line[x]) - 255 * rgb01[0], dg = qGreen(line[x]) - 255 * rgb01[1],
+                   db = qBlue(line[x]) - 255 * rgb01[2];
+      if (std::sqrt(dr * dr + dg * dg + db * db) < tol) ++n;
+    }
+  }
+  return n;
+}
+
+struct ImageDiff {
+  double meanAbs = 0;      ///< mean |difference| per channel, 0..255
+  double farFraction = 0;  ///< pixels whose largest channel difference exceeds 64
+};
+
+ImageDiff compareImages(const QImage& a0, const QImage& b0) {
+  const QImage a = a0.convertToFormat(QImage::Format_RGB32), b = b0.convertToFormat(QImage::Format_RGB32);
+  ImageDiff d;
+  double sum = 0;
+  long far = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    const auto* la = reinterpret_cast<const QRgb*>(a.constScanLine(y));
+    const auto* lb = reinterpret_cast<const QRgb*>(b.constScanLine(y));
+    for (int x = 0; x < a.width(); ++x) {
+      const int dr = std::abs(qRed(la[x]) - qRed(lb[x])), dg = std::abs(qGreen(la[x]) - qGreen(lb[x])),
+                db = std::abs(qBlue(la[x]) - qBlue(lb[x]));
+      sum += dr + dg + db;
+      if (std::max({dr, dg, db}) > 64) ++far;
+    }
+  }
+  const double n = static_cast<double>(a.width()) * a.height();
+  d.meanAbs = sum / (3 * n);
+  d.farFraction = static_cast<double>(far) / n;
+  return d;
+}
+
+std::size_t spheresOf(const SessionSetup& s) {
+  SampleSpec spec = s.experiment.sample;
+  spec.seed = s.task.seed;
+  return buildHcpSample(spec).positions.size();
+}
+
+// The fixture: a window with its own settings file, shown at a fixed size
+// --------------------------------------
+
+class Workbench : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(dir.isValid());
+    WorkbenchOptions o;
+    o.settingsPath = dir.filePath("settings.ini");
+    w = std::make_unique<MainWindow>(o);
+    w->resize(1280, 860);
+    w->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(w.get()));
+    ASSERT_TRUE(waitFrame([](const LiveFrame&) { return true; }, 60000)) << "no first frame";
+  }
+  void TearDown() override {
+    if (w) w->close();
+    w.reset();
+  }
+
+  bool waitFrame(const std::function<bool(const LiveFrame&)>& pred, int ms) {
+    return QTest::qWaitFor([&] { return w->shownFrame() && pred(*w->shownFrame()); }, ms);
+  }
+  /// Sets the lattice size and thinning through the panel and waits for the rebuilt sample.
+  void rebuildAt(double L, double keep) {
+    const auto gen = w->shownFrame()->status.generation;
+    w->controlPanel()->sizeBox()->setValue(L);
+    w->controlPanel()->keepBox()->setValue(keep);
+    ASSERT_TRUE(waitFrame([&](const LiveFrame& f) { return f.status.generation > gen; }, 60000))
+        << "no rebuild";
+    // Both edits are coalesced into one rebuild; wait until the last one is the one shown.
+    ASSERT_TRUE(waitFrame(
+        [&](const LiveFrame& f) {
+          return f.status.spheres == static_cast<std::int64_t>(spheresOf(w->currentSetup())) &&
+                 w->currentSetup().experiment.sample.lx == L &&
+                 w->currentSetup().experiment.sample.keep == keep;
+        },
+        60000));
+  }
+  /// Runs to equilibrium and waits for the fits of the resting state.
+  void runToEquilibrium(int ms = 180000) {
+    w->action(MainWindow::Action::Run)->trigger();
+    ASSERT_TRUE(waitFrame(
+        [](const LiveFrame& f) { return !f.status.running && f.status.status == RunStatus::Converged; }, ms))
+        << "not at equilibrium; last status "
+        << (w->shownFrame() ? runStatusName(w->shownFrame()->status.status) : "none") << " at step "
+        << (w->shownFrame() ? w->shownFrame()->status.step : -1);
+    waitFits();
+  }
+  void waitFits() {
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] {
+          auto f = w->shownFits();
+          auto fr = w->shownFrame();
+          return f && fr && f->generation == fr->status.generation && f->step == fr->status.step;
+        },
+        60000))
+        << "no fits of the shown frame";
+  }
+  double beta() const { return w->shownFits()->energyModels.boseEinstein.beta; }
+
+  QTemporaryDir dir;
+  std::unique_ptr<MainWindow> w;
+};
+
+}  // namespace
+
+TEST_F(Workbench, StartsWithThePaperPresetsFirstSampleReadyToRun) {
+  const SessionSetup expected = presetSetup("paper");
+  const SessionSetup shown = w->currentSetup();
+  EXPECT_EQ(shown.task.id, expected.task.id);
+  EXPECT_EQ(shown.task.seed, expected.task.seed);
+  EXPECT_EQ(shown.task.pressure, expected.experiment.pressures().front());
+  EXPECT_EQ(w->shownFrame()->status.spheres, static_cast<std::int64_t>(spheresOf(expected)));
+  EXPECT_FALSE(w->shownFrame()->status.running);
+  EXPECT_EQ(w->shownFrame()->status.step, 0);
+  EXPECT_TRUE(w->action(MainWindow::Action::Run)->isEnabled());
+  EXPECT_EQ(w->controlPanel()->pressureBox()->value(), shown.task.pressure);
+  EXPECT_EQ(w->controlPanel()->keepBox()->value(), 0.8);
+  EXPECT_EQ(w->controlPanel()->sizeBox()->value(), 10.0);
+  EXPECT_EQ(w->action(MainWindow::Action::Run)->shortcut(), QKeySequence(QStringLiteral("Ctrl+R")));
+  EXPECT_EQ(w->action(MainWindow::Action::Open)->shortcut(), QKeySequence(QKeySequence::Open));
+  EXPECT_EQ(w->action(MainWindow::Action::Quit)->shortcut(), QKeySequence(QKeySequence::Quit));
+}
+
+TEST_F(Workbench, RunsASmallSampleToEquilibriumAndTheChartsHoldFiniteFits) {
+  rebuildAt(5, 0.8);
+  runToEquilibrium();
+  const auto& fr = *w->shownFrame();
+  EXPECT_LT(fr.status.unbalancedForce, w->currentSetup().experiment.config.tolerances.unbalancedForce);
+  EXPECT_DOUBLE_EQ(fr.status.progress, 1.0);
+  const LiveFits& f = *w->shownFits();
+  ASSERT_TRUE(f.ok) << f.message;
+  EXPECT_TRUE(std::isfinite(f.energyModels.boseEinstein.beta) && f.energyModels.boseEinstein.beta > 0);
+  EXPECT_TRUE(std::isfinite(f.energyModels.maxwellBoltzmann.beta) &&
+              f.energyModels.maxwellBoltzmann.beta > 0);
+  // The energy chart: the histogram and both fitted laws, with finite points.
+  const auto spec = w->energyChart()->figureSpec();
+  ASSERT_GE(spec.series.size(), 3u);
+  EXPECT_GT(spec.series[0].x.size(), 3u);
+  const auto names = w->energyChart()->curveNames();
+  EXPECT_NE(std::find(names.begin(), names.end(), charts::HistogramChart::kBoseEinsteinCurve), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), charts::HistogramChart::kMaxwellBoltzmannCurve),
+            names.end());
+  int finite = 0;
+  for (std::size_t i = 1; i < spec.series.size(); ++i)
+    for (double y : spec.series[i].y) finite += std::isfinite(y) && y > 0;
+  EXPECT_GT(finite, 50);
+  EXPECT_GE(w->forceChart()->curveNames().size(), 1u);
+  // The fit tables: BE, MB, gamma with finite AICc; the force laws.
+  ASSERT_GE(w->energyFitTable()->rows().size(), 3u);
+  for (const auto& r : w->energyFitTable()->rows()) {
+    if (r.ok) {
+      EXPECT_TRUE(std::isfinite(r.aicc)) << r.model;
+    }
+  }
+  EXPECT_TRUE(std::isfinite(w->energyFitTable()->rows()[0].rSquared));
+  EXPECT_GE(w->forceLawTable()->rows().size(), 5u);
+}
+
+TEST_F(Workbench, ChangingThePressureLiveChangesTheFittedBeta) {
+  rebuildAt(5, 0.8);
+  runToEquilibrium();
+  const double b1 = beta();
+  const auto gen = w->shownFrame()->status.generation;
+  const double p1 = w->shownFrame()->status.pressure;
+  w->controlPanel()->pressureBox()->setValue(10 * p1);
+  // Same sample (no rebuild), new target, relaxed again (the run stays armed).
+  ASSERT_TRUE(
+      waitFrame([&](const LiveFrame& f) { return f.status.pressure == 10 * p1 && f.status.running; }, 30000));
+  runToEquilibrium();
+  EXPECT_EQ(w->shownFrame()->status.generation, gen);
+  EXPECT_NEAR(w->shownFrame()->status.meanStress, 10 * p1, 0.05 * 10 * p1);
+  const double b2 = beta();
+  // Linear springs: E ~ F^2 / Kn ~ p^2, so beta (~ 1/<E>) falls by about 100.
+  EXPECT_LT(b2, 0.2 * b1) << "beta " << b1 << " at p = " << p1 << ", " << b2 << " at " << 10 * p1;
+}
+
+TEST_F(Workbench, ChangingTheThinningRebuildsTheSampleWithTheExpectedSpheres) {
+  rebuildAt(5, 0.8);
+  const auto n08 = w->shownFrame()->status.spheres;
+  const auto gen = w->shownFrame()->status.generation;
+  w->controlPanel()->keepBox()->setValue(0.5);
+  ASSERT_TRUE(waitFrame([&](const LiveFrame& f) { return f.status.generation > gen; }, 60000));
+  SessionSetup s = w->currentSetup();
+  EXPECT_EQ(s.experiment.sample.keep, 0.5);
+  EXPECT_EQ(w->shownFrame()->status.spheres, static_cast<std::int64_t>(spheresOf(s)));
+  EXPECT_EQ(static_cast<std::int64_t>(w->shownFrame()->snapshot->positions.size()),
+            w->shownFrame()->status.spheres);
+  EXPECT_LT(w->shownFrame()->status.spheres, n08);
+  EXPECT_NEAR(static_cast<double>(w->shownFrame()->status.spheres), 0.5 * 150, 25);  // L = 5: 150 sites
+}
+
+TEST_F(Workbench, ExportWritesReadablePngSvgAndCsv) {
+  rebuildAt(5, 0.8);
+  runToEquilibrium();
+  const QString out = dir.filePath("export");
+  ASSERT_EQ(w->exportCharts(out, 900, 650), QString());
+  for (const char* stem : {"energy_histogram", "force_histogram"}) {
+    QImage img(out + "/" + stem + ".png");
+    ASSERT_FALSE(img.isNull()) << stem;
+    EXPECT_EQ(img.size(), QSize(900, 650));
+    EXPECT_GT(distinctColours(img), 20) << stem;
+    QSvgRenderer svg(out + "/" + stem + ".svg");
+    EXPECT_TRUE(svg.isValid()) << stem;
+    EXPECT_EQ(svg.viewBox().size(), QSize(900, 650));
+  }
+  ASSERT_EQ(w->exportHistogramsCsv(out), QString());
+  for (const char* stem : {"energy_histogram", "force_histogram"}) {
+    const auto t = pipeline::parseCsv(pipeline::readFile((out + "/" + stem + ".csv").toStdString()), stem);
+    EXPECT_GE(t.column("x"), 0);
+    EXPECT_GT(t.rows.size(), 10u);
+  }
+  ASSERT_EQ(w->exportElastonsCsv(out + "/elastons.csv"), QString());
+  const auto el = pipeline::parseCsv(pipeline::readFile((out + "/elastons.csv").toStdString()), "elastons");
+  EXPECT_EQ(el.rows.size(), w->shownFrame()->snapshot->elastons.size());
+  EXPECT_GE(el.column("energy"), 0);
+  ASSERT_EQ(w->exportViewImage(out + "/view.png", 640, 480), QString());
+  QImage view(out + "/view.png");
+  ASSERT_FALSE(view.isNull());
+  EXPECT_EQ(view.size(), QSize(640, 480));
+  EXPECT_GT(distinctColours(view), 30);
+}
+
+TEST_F(Workbench, SaveThenOpenRestoresTheSameSample) {
+  rebuildAt(5, 0.8);
+  w->controlPanel()->stepSizeBox()->setValue(300);
+  w->action(MainWindow::Action::Step)->trigger();
+  ASSERT_TRUE(waitFrame([](const LiveFrame& f) { return f.status.step >= 300 && !f.status.running; }, 60000));
+  const auto saved = *w->shownFrame();
+  const QString path = dir.filePath("sample.h5");
+  QSignalSpy spy(w.get(), &MainWindow::sampleSaved);
+  w->saveSample(path);
+  ASSERT_TRUE(spy.wait(30000));
+  EXPECT_EQ(spy.at(0).at(0).toString(), path);
+  EXPECT_EQ(spy.at(0).at(1).value<quint64>(), saved.status.stateHash);
+  // Something else, then the file again.
+  rebuildAt(6, 0.7);
+  EXPECT_NE(w->shownFrame()->status.stateHash, saved.status.stateHash);
+  const auto gen = w->shownFrame()->status.generation;
+  ASSERT_EQ(w->openSample(path), QString());
+  ASSERT_TRUE(waitFrame([&](const LiveFrame& f) { return f.status.generation > gen; }, 30000));
+  EXPECT_EQ(w->shownFrame()->status.stateHash, saved.status.stateHash);
+  EXPECT_EQ(w->shownFrame()->status.step, saved.status.step);
+  EXPECT_EQ(w->shownFrame()->status.spheres, saved.status.spheres);
+  EXPECT_EQ(w->controlPanel()->sizeBox()->value(), 5.0);
+  EXPECT_EQ(w->controlPanel()->keepBox()->value(), 0.8);
+  // And it continues: the opened sample relaxes.
+  runToEquilibrium();
+  // A file that is not a state is refused with a message naming it.
+  QFile junk(dir.filePath("junk.h5"));
+  ASSERT_TRUE(junk.open(QIODevice::WriteOnly));
+  junk.write("not hdf5");
+  junk.close();
+  const QString err = w->openSample(dir.filePath("junk.h5"));
+  EXPECT_TRUE(err.contains("junk.h5")) << err.toStdString();
+}
+
+TEST_F(Workbench, ScreenshotAfterAFixedSeedRunMatchesTheBaseline) {
+  rebuildAt(5, 0.8);
+  runToEquilibrium();
+  w->tabs()->setCurrentIndex(0);
+  for (int i = 0; i < 10; ++i) {
+    QCoreApplication::processEvents();
+    QTest::qWait(30);
+  }
+  const QImage shot = w->grab().toImage();
+  QDir().mkpath(ELASTON_GUI_OUTPUT_DIR);
+  shot.save(QStringLiteral(ELASTON_GUI_OUTPUT_DIR "/workbench.png"));
+  const QString baseline = QStringLiteral(ELASTON_GUI_BASELINE_DIR "/workbench.png");
+  QImage base(baseline);
+  if (base.isNull()) {
+    QDir().mkpath(ELASTON_GUI_BASELINE_DIR);
+    shot.save(baseline);
+    FAIL() << "no baseline: wrote " << baseline.toStdString() << "; look at it and commit it";
+  }
+  ASSERT_EQ(shot.size(), base.size());
+  const ImageDiff d = compareImages(shot, base);
+  std::printf("[ screenshot ] mean |diff| %.3f / 255, %.4f of pixels far off\n", d.meanAbs, d.farFraction);
+  EXPECT_LT(d.meanAbs, 4.0);
+  EXPECT_LT(d.farFraction, 0.02);
+}
+
+TEST_F(Workbench, TheViewIsNotBlankAndShowsTheColourBar) {
+  rebuildAt(5, 0.8);
+  runToEquilibrium();
+  for (int i = 0; i < 5; ++i) {
+    QCoreApplication::processEvents();
+    QTest::qWait(20);
+  }
+  const QImage img = w->view()->grabFramebuffer();
+  ASSERT_FALSE(img.isNull());
+  EXPECT_GT(distinctColours(img), 60);
+  EXPECT_GT(w->view()->drawnChainCount(), 50);
+  EXPECT_EQ(w->view()->drawnSphereCount(), w->shownFrame()->status.spheres);
+  int bands = 0;
+  for (double t : {0.05, 0.3, 0.5, 0.7, 0.95})
+    bands += countNear(img, view3d::energyColor(t), view3d::scalarBarRegion()) > 40;
+  EXPECT_GE(bands, 4) << "colour bar";
+  // The threshold slider thins the chains out.
+  const auto all = w->view()->drawnChainCount();
+  w->view()->setChainThreshold(1.5);
+  EXPECT_LT(w->view()->drawnChainCount(), all);
+}
+
+TEST_F(Workbench, EventLoopStaysResponsiveWhile1e4SpheresAreSimulated) {
+  rebuildAt(21, 0.8);
+  ASSERT_GE(w->shownFrame()->status.spheres, 10000);
+  w->action(MainWindow::Action::Run)->trigger();
+  ASSERT_TRUE(waitFrame([](const LiveFrame& f) { return f.status.running && f.status.step > 0; }, 60000));
+  // Let the first frames (the first VTK render of a new scene costs ~1 s) and the first fits pass.
+  QTest::qWait(3000);
+  QElapsedTimer clock;
+  clock.start();
+  qint64 last = 0, maxGap = 0;
+  std::vector<qint64> gaps;
+  QTimer tick;
+  tick.setInterval(10);
+  QObject::connect(&tick, &QTimer::timeout, [&] {
+    const qint64 now = clock.elapsed();
+    gaps.push_back(now - last);
+    maxGap = std::max(maxGap, now - last);
+    last = now;
+  });
+  tick.start();
+  const auto step0 = w->shownFrame()->status.step;
+  int frames = 0, fits = 0;
+  auto c1 = QObject::connect(w.get(), &MainWindow::frameShown, [&] { ++frames; });
+  auto c2 = QObject::connect(w.get(), &MainWindow::fitsShown, [&] { ++fits; });
+  QTest::qWait(10000);
+  tick.stop();
+  QObject::disconnect(c1);
+  QObject::disconnect(c2);
+  std::sort(gaps.begin(), gaps.end());
+  const qint64 p99 = gaps.empty() ? 0 : gaps[gaps.size() * 99 / 100];
+  const auto steps = w->shownFrame()->status.step - step0;
+  std::printf(
+      "[ latency ] %lld spheres: GUI event-loop gap max %lld ms, 99th percentile %lld ms over %zu ticks; "
+      "%d frames and %d fits shown in 10 s; %lld steps\n",
+      static_cast<long long>(w->shownFrame()->status.spheres), static_cast<long long>(maxGap),
+      static_cast<long long>(p99), gaps.size(), frames, fits, static_cast<long long>(steps));
+  RecordProperty("max_gap_ms", static_cast<int>(maxGap));
+  RecordProperty("p99_gap_ms", static_cast<int>(p99));
+  EXPECT_GT(frames, 10) << "frames should arrive a few times a second";
+  EXPECT_GT(fits, 2);
+  EXPECT_GT(steps, 0);
+  EXPECT_LE(frames, 60) << "at most ~5 frames a second";
+  // Generous: the CI machine is shared and noisy. The figure itself is the benchmark.
+  EXPECT_LT(maxGap, 2000);
+}
+
+TEST_F(Workbench, ClosingOrResettingMidRunStopsTheWorkerCleanly) {
+  w->action(MainWindow::Action::Run)->trigger();
+  ASSERT_TRUE(waitFrame([](const LiveFrame& f) { return f.status.running && f.status.step > 0; }, 60000));
+  // Reset mid-run: a new sample, at rest.
+  const auto gen = w->shownFrame()->status.generation;
+  w->action(MainWindow::Action::Reset)->trigger();
+  ASSERT_TRUE(waitFrame([&](const LiveFrame& f) { return f.status.generation > gen; }, 60000));
+  EXPECT_EQ(w->shownFrame()->status.step, 0);
+  EXPECT_FALSE(w->shownFrame()->status.running);
+  // Pause and run again, then close while running.
+  w->action(MainWindow::Action::Run)->trigger();
+  ASSERT_TRUE(waitFrame([](const LiveFrame& f) { return f.status.running && f.status.step > 0; }, 60000));
+  w->action(MainWindow::Action::Pause)->trigger();
+  ASSERT_TRUE(waitFrame([](const LiveFrame& f) { return !f.status.running; }, 30000));
+  const auto paused = w->shownFrame()->status.step;
+  QTest::qWait(300);
+  EXPECT_EQ(w->shownFrame()->status.step, paused);
+  w->action(MainWindow::Action::Run)->trigger();
+  ASSERT_TRUE(
+      waitFrame([&](const LiveFrame& f) { return f.status.running && f.status.step > paused; }, 60000));
+  QElapsedTimer t;
+  t.start();
+  w->close();
+  EXPECT_TRUE(w->controller()->isShutDown());
+  EXPECT_LT(t.elapsed(), 5000);
+  w.reset();
+}
+
+TEST_F(Workbench, OutOfRangeValuesAreRefusedAtTheControl) {
+  ControlPanel* c = w->controlPanel();
+  const double p = c->pressureBox()->value();
+  EXPECT_TRUE(c->pressureBox()->toolTip().contains("Accepted"));
+  EXPECT_TRUE(c->keepBox()->toolTip().contains("Accepted"));
+  // Typed values out of range do not reach the sample.
+  c->pressureBox()->selectAll();
+  QTest::keyClicks(c->pressureBox(), "-5");
+  QTest::keyClick(c->pressureBox(), Qt::Key_Return);
+  EXPECT_EQ(c->pressureBox()->value(), p);
+  c->keepBox()->selectAll();
+  QTest::keyClicks(c->keepBox(), "1.7");
+  QTest::keyClick(c->keepBox(), Qt::Key_Return);
+  EXPECT_LE(c->keepBox()->value(), 1.0);
+  EXPECT_EQ(w->currentSetup().task.pressure, p);
+  // A Kn the engine refuses through the worker (live): reported, the sample goes on.
+  QSignalSpy err(w->controller(), &SessionController::error);
+  w->controller()->setKn(-1);
+  ASSERT_TRUE(err.wait(10000));
+  EXPECT_TRUE(err.at(0).at(0).toString().contains("material.kn")) << err.at(0).at(0).toString().toStdString();
+}
+
+TEST_F(Workbench, RunsASweepFromTheWindowIntoTheSameFolderAsElastonRun) {
+  pipeline::Experiment e = w->currentSetup().experiment;
+  e.sample.lx = e.sample.ly = e.sample.lz = 4;
+  e.sweep.pressures.clear();
+  e.sweep.pressureFrom = 10;
+  e.sweep.pressureTo = 40;
+  e.sweep.pressureCount = 2;
+  e.sweep.samples = 2;
+  e.outputs.bootstrapReplicas = 0;
+  e.outputs.figureWidth = 640;
+  e.outputs.figureHeight = 480;
+  const QString out = dir.filePath("study");
+  QSignalSpy done(w.get(), &MainWindow::sweepFinished);
+  QString why;
+  ASSERT_TRUE(w->startSweep(e, out, 2, &why)) << why.toStdString();
+  EXPECT_TRUE(w->sweepRunning());
+  EXPECT_FALSE(w->startSweep(e, out, 2, &why));
+  ASSERT_TRUE(done.wait(300000));
+  ASSERT_TRUE(done.at(0).at(0).toBool()) << done.at(0).at(1).toString().toStdString();
+  for (const char* f : {"experiment.json", "summary.csv", "fits.csv", "report.html"})
+    EXPECT_TRUE(QFile::exists(out + "/" + f)) << f;
+  EXPECT_TRUE(QFile::exists(out + "/samples/p01_s01/result.json"));
+  EXPECT_FALSE(QDir(out + "/figures").entryList({"*.png"}).isEmpty());
+  EXPECT_FALSE(QDir(out + "/histograms").entryList({"*.csv"}).isEmpty());
+  const auto summary =
+      pipeline::parseCsv(pipeline::readFile((out + "/summary.csv").toStdString()), "summary");
+  EXPECT_EQ(summary.rows.size(), 4u);
+  EXPECT_FALSE(w->sweepChart()->samples().empty());
+  for (const auto& n : w->lastSweepNotes()) std::printf("[ sweep note ] %s\n", n.toStdString().c_str());
+}

@@ -1,0 +1,16 @@
+# elaston_window: the workbench's main window (live 3D force chains, live fitted histograms, sweeps) and
+# runWorkbench(), which `elaston` calls with no arguments. The simulation and the fits run in worker
+# threads (session_controller.h). No VTK header is included here: the 3D view is elaston_view3d's.
+add_library(elaston_window STATIC
+  live_types.cpp
+  session_controller.cpp
+  session_workers.h
+  control_panel.cpp
+  sweep_runner.cpp
+  exports.cpp
+  main_window.cpp
+  workbench.cpp)
+target_include_directories(elaston_window PUBLIC ${PROJECT_SOURCE_DIR}/widgets)
+target_link_libraries(elaston_window
+  PUBLIC elaston_pipeline elaston_charts elaston_view3d Qt6::Widgets
+  PRIVATE elaston_warnings)

@@ -1,0 +1,93 @@
+// The parameter panel of the workbench: live parameters (pressure, Kn, tolerances: sent to the running
+// sample), sample parameters (lattice size, thinning, seed, relaxation method, friction: they rebuild the
+// sample) and the step size. Every field refuses values outside its accepted range (shown in its
+// tooltip); the assembled experiment is checked by Experiment::validate(), whose message is shown in
+// the panel, and a refused value is put back. GUI thread only.
+#pragma once
+
+#include <QDoubleSpinBox>
+#include <QWidget>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "window/live_types.h"
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QSpinBox;
+class QTimer;
+
+namespace elaston::window {
+
+/// A spin box for quantities that span decades: shows "%g"-style numbers, steps multiply by a factor.
+class LogSpinBox : public QDoubleSpinBox {
+  Q_OBJECT
+
+ public:
+  explicit LogSpinBox(QWidget* parent = nullptr);
+  void setStepFactor(double f) { factor_ = f; }
+  void stepBy(int steps) override;
+  QString textFromValue(double value) const override;
+  double valueFromText(const QString& text) const override;
+  QValidator::State validate(QString& input, int& pos) const override;
+
+ private:
+  double factor_ = 2.0;
+};
+
+class ControlPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ControlPanel(QWidget* parent = nullptr);
+
+  /// Shows a setup (no signals are emitted).
+  void setSetup(const SessionSetup& setup);
+  /// The setup the controls describe now (the shown experiment with the controls' values).
+  SessionSetup setup() const;
+  /// Shows a validation message (empty: clears it).
+  void showMessage(const QString& message, bool error);
+  std::int64_t stepSize() const;
+
+  QDoubleSpinBox* pressureBox() const { return pressure_; }
+  QDoubleSpinBox* knBox() const { return kn_; }
+  QDoubleSpinBox* unbalancedToleranceBox() const { return tolUnbalanced_; }
+  QDoubleSpinBox* kineticToleranceBox() const { return tolKinetic_; }
+  QDoubleSpinBox* sizeBox() const { return size_; }
+  QDoubleSpinBox* keepBox() const { return keep_; }
+  QSpinBox* seedBox() const { return seed_; }
+  QComboBox* methodBox() const { return method_; }
+  QCheckBox* frictionBox() const { return friction_; }
+  QDoubleSpinBox* muBox() const { return mu_; }
+  QSpinBox* stepSizeBox() const { return stepSize_; }
+
+ signals:
+  /// A live parameter was changed to a value the experiment accepts.
+  void pressureChanged(double pressure);
+  void knChanged(double kn);
+  void tolerancesChanged(const elaston::Tolerances& tolerances);
+  /// A sample parameter changed (coalesced over 300 ms of edits): rebuild with setup().
+  void rebuildRequested();
+
+ private:
+  bool accept(QWidget* source);
+  void liveEdited(QWidget* source);
+  void sampleEdited(QWidget* source);
+  void updateDerived();
+
+  SessionSetup shown_;
+  bool updating_ = false;
+  QDoubleSpinBox *pressure_, *kn_, *tolUnbalanced_, *tolKinetic_, *size_, *keep_, *mu_;
+  QSpinBox *seed_, *stepSize_;
+  QComboBox* method_;
+  QCheckBox* friction_;
+  QLabel *derived_, *message_;
+  QTimer* rebuildTimer_;
+};
+
+/// The relaxation method names the experiment accepts ("fire", "dashpot", ...), from its key registry.
+std::vector<std::string> relaxationMethodNames();
+
+}  // namespace elaston::window

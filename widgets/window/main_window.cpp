@@ -1,0 +1,1135 @@
+#include "window/main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScreen>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSlider>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QToolBar>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <cmath>
+#include <exception>
+#include <thread>
+
+#include "charts/chart_style.h"
+#include "charts/fit_table.h"
+#include "charts/histogram_chart.h"
+#include "charts/qtcharts_figure_renderer.h"
+#include "charts/sweep_chart.h"
+#include "elaston/view3d/display.h"
+#include "elaston/view3d/force_network_view.h"
+#include "elaston/view3d/render_png.h"
+#include "pipeline/files.h"
+#include "pipeline/outputs.h"
+#include "statefile/state_file.h"
+#include "window/control_panel.h"
+#include "window/exports.h"
+#include "window/session_controller.h"
+#include "window/sweep_runner.h"
+
+namespace elaston::window {
+
+using charts::AxisMode;
+using charts::formatNumber;
+using charts::formatValueError;
+
+namespace {
+
+constexpr int kMaxRecent = 8;
+
+QString g(double v, int digits = 4) {
+  return formatNumber(v, digits);
+}
+
+QString statusText(const LiveStatus& s) {
+  if (s.running) return QObject::tr("Running");
+  switch (s.status) {
+    case RunStatus::Converged:
+      return QObject::tr("At equilibrium");
+    case RunStatus::StepLimit:
+      return QObject::tr("Step limit reached");
+    case RunStatus::BlewUp:
+      return QObject::tr("Blew up");
+    default:
+      return QObject::tr("Paused");
+  }
+}
+
+QLabel* statusLabel(QWidget* parent, const QString& tip, int minWidth) {
+  auto* l = new QLabel(parent);
+  l->setToolTip(tip);
+  l->setMinimumWidth(minWidth);
+  l->setAlignment(Qt::AlignCenter);
+  return l;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(const WorkbenchOptions& options, QWidget* parent)
+    : QMainWindow(parent), options_(options) {
+  settings_ = options.settingsPath.isEmpty()
+                  ? std::make_unique<QSettings>(QStringLiteral("Elaston"), QStringLiteral("Workbench"))
+                  : std::make_unique<QSettings>(options.settingsPath, QSettings::IniFormat);
+  setWindowTitle(tr("Elaston Workbench"));
+  controller_ = new SessionController(this);
+  sweep_ = new SweepRunner(this);
+
+  controls_ = new ControlPanel;
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(controls_);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  auto* dock = new QDockWidget(tr("Parameters"), this);
+  dock->setObjectName("parametersDock");
+  dock->setWidget(scroll);
+  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::LeftDockWidgetArea, dock);
+
+  mainSplitter_ = new QSplitter(Qt::Horizontal, this);
+  mainSplitter_->addWidget(buildViewPanel());
+  mainSplitter_->addWidget(buildChartsPanel());
+  mainSplitter_->setStretchFactor(0, 5);
+  mainSplitter_->setStretchFactor(1, 6);
+  mainSplitter_->setChildrenCollapsible(false);
+  setCentralWidget(mainSplitter_);
+
+  buildActions();
+  buildMenus();
+  buildStatusBar();
+
+  connect(controller_, &SessionController::frameReady, this, &MainWindow::onFrame);
+  connect(controller_, &SessionController::fitsReady, this, &MainWindow::onFits);
+  connect(controller_, &SessionController::stateReady, this, &MainWindow::onState);
+  connect(controller_, &SessionController::error, this, &MainWindow::onWorkerError);
+  connect(controls_, &ControlPanel::pressureChanged, this, [this](double p) {
+    setup_.task.pressure = p;
+    controller_->setPressure(p);
+  });
+  connect(controls_, &ControlPanel::knChanged, this, [this](double kn) {
+    setup_.experiment.config.material.kn = kn;
+    controller_->setKn(kn);
+  });
+  connect(controls_, &ControlPanel::tolerancesChanged, this, [this](const Tolerances& t) {
+    setup_.experiment.config.tolerances = t;
+    controller_->setTolerances(t);
+  });
+  connect(controls_, &ControlPanel::rebuildRequested, this, &MainWindow::onRebuildRequested);
+  connect(this, &MainWindow::saveFailed, this, [this](const QString& m) {
+    statusBar()->showMessage(tr("Not saved: %1").arg(m), 15000);
+    if (interactiveSave_) QMessageBox::warning(this, tr("Save sample"), m);
+    interactiveSave_ = false;
+  });
+  connect(this, &MainWindow::sampleSaved, this, [this] { interactiveSave_ = false; });
+  connect(sweep_, &SweepRunner::progressed, this, &MainWindow::onSweepProgress);
+  connect(sweep_, &SweepRunner::samplePoint, sweepChart_, &charts::SweepChart::appendSample);
+  connect(sweep_, &SweepRunner::finished, this, &MainWindow::onSweepFinished);
+
+  loadSettings();
+
+  setup_ = presetSetup(options.preset);
+  controls_->setSetup(setup_);
+  controller_->rebuild(setup_);
+  if (!options.openPath.isEmpty()) {
+    const QString err = openSample(options.openPath);
+    if (!err.isEmpty()) statusBar()->showMessage(err, 10000);
+  }
+  updateActions();
+}
+
+MainWindow::~MainWindow() {
+  sweep_->cancel();
+  controller_->shutdown();
+}
+
+// ---- building
+// ----------------------------------------------------------------------------------------------
+
+QWidget* MainWindow::buildViewPanel() {
+  auto* panel = new QWidget;
+  auto* layout = new QVBoxLayout(panel);
+  layout->setContentsMargins(4, 4, 4, 4);
+  layout->setSpacing(4);
+
+  auto* bar1 = new QHBoxLayout;
+  bar1->setSpacing(6);
+  coloring_ = new QComboBox(panel);
+  coloring_->addItem(tr("Spheres: plain"), static_cast<int>(view3d::SphereColoring::Plain));
+  coloring_->addItem(tr("Spheres: energy"), static_cast<int>(view3d::SphereColoring::Energy));
+  coloring_->setToolTip(
+      tr("Colour of the spheres: one neutral colour, or the summed energy of their contacts "
+         "(chains are always coloured by their energy)"));
+  bar1->addWidget(coloring_);
+  bar1->addWidget(new QLabel(tr("Chains F >"), panel));
+  threshold_ = new QSlider(Qt::Horizontal, panel);
+  threshold_->setRange(0, 40);  // k in tenths
+  threshold_->setValue(0);
+  threshold_->setToolTip(tr("Draw only the contacts carrying more than k times the mean force"));
+  threshold_->setMinimumWidth(90);
+  bar1->addWidget(threshold_, 1);
+  thresholdLabel_ = new QLabel(panel);
+  thresholdLabel_->setMinimumWidth(52);
+  bar1->addWidget(thresholdLabel_);
+  walls_ = new QCheckBox(tr("Walls"), panel);
+  walls_->setChecked(true);
+  spheres_ = new QCheckBox(tr("Spheres"), panel);
+  spheres_->setChecked(true);
+  chains_ = new QCheckBox(tr("Chains"), panel);
+  chains_->setChecked(true);
+  bar1->addWidget(walls_);
+  bar1->addWidget(spheres_);
+  bar1->addWidget(chains_);
+  layout->addLayout(bar1);
+
+  auto* bar2 = new QHBoxLayout;
+  bar2->setSpacing(6);
+  bar2->addWidget(new QLabel(tr("Clip"), panel));
+  clipAxis_ = new QComboBox(panel);
+  clipAxis_->addItem(tr("none"), static_cast<int>(view3d::ClipAxis::None));
+  clipAxis_->addItem(QStringLiteral("x"), static_cast<int>(view3d::ClipAxis::X));
+  clipAxis_->addItem(QStringLiteral("y"), static_cast<int>(view3d::ClipAxis::Y));
+  clipAxis_->addItem(QStringLiteral("z"), static_cast<int>(view3d::ClipAxis::Z));
+  clipAxis_->setToolTip(tr("Clipping plane normal to this axis: only spheres below it are drawn"));
+  bar2->addWidget(clipAxis_);
+  clipFraction_ = new QSlider(Qt::Horizontal, panel);
+  clipFraction_->setRange(0, 100);
+  clipFraction_->setValue(50);
+  clipFraction_->setEnabled(false);
+  clipFraction_->setToolTip(tr("Position of the clipping plane across the box"));
+  bar2->addWidget(clipFraction_, 1);
+  auto* resetCam = new QToolButton(panel);
+  resetCam->setText(tr("Reset camera"));
+  resetCam->setToolTip(tr("Back to the default view of the whole box (R in the view)"));
+  bar2->addWidget(resetCam);
+  layout->addLayout(bar2);
+
+  view_ = new view3d::ForceNetworkView(panel);
+  view_->setMinimumSize(360, 300);
+  view_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+  layout->addWidget(view_, 1);
+
+  pickLabel_ = new QLabel(tr("Click a sphere or a force chain to read it."), panel);
+  pickLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  pickLabel_->setMinimumHeight(38);
+  pickLabel_->setWordWrap(true);
+  pickLabel_->setFrameShape(QFrame::StyledPanel);
+  pickLabel_->setMargin(4);
+  layout->addWidget(pickLabel_);
+
+  auto updateThreshold = [this] {
+    const double k = threshold_->value() / 10.0;
+    thresholdLabel_->setText(k > 0 ? QStringLiteral("%1 ⟨F⟩").arg(k, 0, 'f', 1) : tr("all"));
+    view_->setChainThreshold(k);
+  };
+  connect(threshold_, &QSlider::valueChanged, this, updateThreshold);
+  updateThreshold();
+  connect(walls_, &QCheckBox::toggled, view_, &view3d::ForceNetworkView::setWallsVisible);
+  connect(spheres_, &QCheckBox::toggled, view_, &view3d::ForceNetworkView::setSpheresVisible);
+  connect(chains_, &QCheckBox::toggled, view_, &view3d::ForceNetworkView::setChainsVisible);
+  connect(coloring_, &QComboBox::currentIndexChanged, this, [this] {
+    view_->setSphereColoring(static_cast<view3d::SphereColoring>(coloring_->currentData().toInt()));
+  });
+  auto updateClip = [this] {
+    const auto axis = static_cast<view3d::ClipAxis>(clipAxis_->currentData().toInt());
+    clipFraction_->setEnabled(axis != view3d::ClipAxis::None);
+    view_->setClipPlane(axis, clipFraction_->value() / 100.0);
+  };
+  connect(clipAxis_, &QComboBox::currentIndexChanged, this, updateClip);
+  connect(clipFraction_, &QSlider::valueChanged, this, updateClip);
+  connect(resetCam, &QToolButton::clicked, view_, &view3d::ForceNetworkView::resetCamera);
+  connect(view_, &view3d::ForceNetworkView::picked, this, &MainWindow::onPicked);
+  return panel;
+}
+
+QWidget* MainWindow::buildChartsPanel() {
+  tabs_ = new QTabWidget;
+  tabs_->setDocumentMode(true);
+
+  chartSplitter_ = new QSplitter(Qt::Vertical);
+  energyChart_ = new charts::HistogramChart;
+  energyChart_->setLabels("Elastic energy of the contacts", "E", "P(E)");
+  forceChart_ = new charts::HistogramChart;
+  forceChart_->setLabels("Normal contact force", "F", "P(F)");
+  chartSplitter_->addWidget(energyChart_);
+  chartSplitter_->addWidget(forceChart_);
+  chartSplitter_->setChildrenCollapsible(false);
+  tabs_->addTab(chartSplitter_, tr("Histograms"));
+
+  auto* fits = new QWidget;
+  auto* fl = new QVBoxLayout(fits);
+  auto* eg =
+      new QGroupBox(tr("Energy laws: unbinned maximum likelihood on E (R² of the letter's histogram fit)"));
+  auto* el = new QVBoxLayout(eg);
+  energyTable_ = new charts::FitTable;
+  fitSummary_ = new QLabel;
+  fitSummary_->setWordWrap(true);
+  fitSummary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  el->addWidget(energyTable_, 1);
+  el->addWidget(fitSummary_);
+  auto* fg = new QGroupBox(tr("Force laws: maximum likelihood on f = F / ⟨F⟩"));
+  auto* fgl = new QVBoxLayout(fg);
+  forceTable_ = new charts::FitTable;
+  forceSummary_ = new QLabel;
+  forceSummary_->setWordWrap(true);
+  forceSummary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  fgl->addWidget(forceTable_, 1);
+  fgl->addWidget(forceSummary_);
+  fl->addWidget(eg, 2);
+  fl->addWidget(fg, 3);
+  tabs_->addTab(fits, tr("Fits"));
+
+  auto* sweep = new QWidget;
+  auto* sl = new QVBoxLayout(sweep);
+  sweepChart_ = new charts::SweepChart;
+  sl->addWidget(sweepChart_, 1);
+  auto* row = new QHBoxLayout;
+  sweepLabel_ =
+      new QLabel(tr("No sweep yet: Sweep > Run sweep... runs one into a folder, as `elaston run` does."));
+  sweepLabel_->setWordWrap(true);
+  sweepProgress_ = new QProgressBar;
+  sweepProgress_->setRange(0, 1);
+  sweepProgress_->setValue(0);
+  sweepProgress_->setMaximumWidth(220);
+  auto* runSweep = new QPushButton(tr("Run sweep..."));
+  auto* cancelSweep = new QPushButton(tr("Cancel"));
+  cancelSweep->setObjectName("cancelSweepButton");
+  row->addWidget(sweepLabel_, 1);
+  row->addWidget(sweepProgress_);
+  row->addWidget(runSweep);
+  row->addWidget(cancelSweep);
+  sl->addLayout(row);
+  tabs_->addTab(sweep, tr("Sweep"));
+  connect(runSweep, &QPushButton::clicked, this, &MainWindow::sweepDialog);
+  connect(cancelSweep, &QPushButton::clicked, this, &MainWindow::cancelSweep);
+
+  connect(energyChart_, &charts::HistogramChart::axisModeChanged, this, [this] { showFitsOnCharts(); });
+  connect(forceChart_, &charts::HistogramChart::axisModeChanged, this, [this] { showFitsOnCharts(); });
+  return tabs_;
+}
+
+void MainWindow::buildActions() {
+  auto make = [this](Action a, const QString& text, const QKeySequence& key, const QString& tip, auto slot) {
+    auto* act = new QAction(text, this);
+    if (!key.isEmpty()) act->setShortcut(key);
+    act->setToolTip(tip + (key.isEmpty()
+                               ? QString()
+                               : QStringLiteral(" (%1)").arg(key.toString(QKeySequence::NativeText))));
+    act->setStatusTip(tip);
+    connect(act, &QAction::triggered, this, slot);
+    actions_[static_cast<int>(a)] = act;
+    return act;
+  };
+  make(Action::Open, tr("&Open sample..."), QKeySequence::Open, tr("Open a sample state file (HDF5)"),
+       [this] { openDialog(); });
+  make(Action::Save, tr("&Save sample"), QKeySequence::Save, tr("Save the sample's state (HDF5)"),
+       [this] { saveAction(false); });
+  make(Action::SaveAs, tr("Save sample &as..."), QKeySequence::SaveAs,
+       tr("Save the sample's state under a new name"), [this] { saveAction(true); });
+  make(Action::ExportCharts, tr("&Charts (PNG, SVG)..."), QKeySequence(tr("Ctrl+E")),
+       tr("Export the histograms (and the sweep panels) as PNG and SVG"), [this] { exportChartsDialog(); });
+  make(Action::ExportView, tr("&3D view (PNG)..."), QKeySequence(tr("Ctrl+Shift+E")),
+       tr("Render the 3D view to a PNG at a chosen resolution"), [this] { exportViewDialog(); });
+  make(Action::ExportElastons, tr("&Elastons (CSV)..."), QKeySequence(),
+       tr("Every contact of the sample as CSV (as samples/<id>/elastons.csv)"),
+       [this] { exportElastonsDialog(); });
+  make(Action::ExportHistograms, tr("&Histograms (CSV)..."), QKeySequence(),
+       tr("The energy and force histograms and fitted laws as CSV"), [this] { exportHistogramsDialog(); });
+  make(Action::Quit, tr("&Quit"), QKeySequence::Quit, tr("Quit the workbench"), [this] { close(); });
+  make(Action::Run, tr("&Run"), QKeySequence(tr("Ctrl+R")), tr("Relax the sample towards static equilibrium"),
+       [this] { controller_->run(); });
+  make(Action::Pause, tr("&Pause"), QKeySequence(tr("Ctrl+P")), tr("Pause the run"),
+       [this] { controller_->pause(); });
+  make(Action::Step, tr("S&tep"), QKeySequence(tr("Ctrl+T")),
+       tr("Advance by the number of steps set in the panel"),
+       [this] { controller_->step(controls_->stepSize()); });
+  make(Action::Reset, tr("R&eset"), QKeySequence(tr("Ctrl+Shift+R")),
+       tr("Rebuild the sample from the lattice with the current parameters"), [this] {
+         setup_ = controls_->setup();
+         controller_->rebuild(setup_);
+       });
+  make(Action::RunSweep, tr("Run &sweep..."), QKeySequence(tr("Ctrl+Shift+W")),
+       tr("Run a pressure sweep into a folder, as `elaston run` does"), [this] { sweepDialog(); });
+  make(Action::CancelSweep, tr("&Cancel sweep"), QKeySequence(),
+       tr("Stop the sweep (finished samples stay: run it again to resume)"), [this] { cancelSweep(); });
+  make(Action::ResetCamera, tr("Reset &camera"), QKeySequence(tr("Ctrl+0")), tr("Back to the default view"),
+       [this] { view_->resetCamera(); });
+  auto std = [this](Action a, QStyle::StandardPixmap p) { action(a)->setIcon(style()->standardIcon(p)); };
+  std(Action::Run, QStyle::SP_MediaPlay);
+  std(Action::Pause, QStyle::SP_MediaPause);
+  std(Action::Step, QStyle::SP_MediaSeekForward);
+  std(Action::Reset, QStyle::SP_BrowserReload);
+  std(Action::Open, QStyle::SP_DialogOpenButton);
+  std(Action::Save, QStyle::SP_DialogSaveButton);
+}
+
+QAction* MainWindow::action(Action a) const {
+  return actions_[static_cast<int>(a)];
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(action(Action::Open));
+  recentMenu_ = file->addMenu(tr("Open &recent"));
+  file->addSeparator();
+  file->addAction(action(Action::Save));
+  file->addAction(action(Action::SaveAs));
+  file->addSeparator();
+  QMenu* exp = file->addMenu(tr("&Export"));
+  exp->addAction(action(Action::ExportCharts));
+  exp->addAction(action(Action::ExportView));
+  exp->addAction(action(Action::ExportElastons));
+  exp->addAction(action(Action::ExportHistograms));
+  file->addSeparator();
+  file->addAction(action(Action::Quit));
+
+  QMenu* sim = menuBar()->addMenu(tr("&Simulation"));
+  sim->addAction(action(Action::Run));
+  sim->addAction(action(Action::Pause));
+  sim->addAction(action(Action::Step));
+  sim->addSeparator();
+  sim->addAction(action(Action::Reset));
+
+  QMenu* sweep = menuBar()->addMenu(tr("S&weep"));
+  sweep->addAction(action(Action::RunSweep));
+  sweep->addAction(action(Action::CancelSweep));
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(action(Action::ResetCamera));
+  for (auto* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Elaston Workbench"), this, [this] {
+    QMessageBox::about(
+        this, tr("About Elaston Workbench"),
+        tr("<h3>Elaston Workbench</h3><p>Contact forces in granular packings: a DEM of the true "
+           "triaxial test and the statistics of the elastic energy stored in the contacts "
+           "(Bose-Einstein against Maxwell-Boltzmann and the rival force laws).</p>"));
+  });
+  help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+
+  auto* tb = addToolBar(tr("Simulation"));
+  tb->setObjectName("simulationToolBar");
+  tb->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  tb->addAction(action(Action::Run));
+  tb->addAction(action(Action::Pause));
+  tb->addAction(action(Action::Step));
+  tb->addAction(action(Action::Reset));
+  tb->addSeparator();
+  tb->addAction(action(Action::Open));
+  tb->addAction(action(Action::Save));
+}
+
+void MainWindow::buildStatusBar() {
+  QStatusBar* sb = statusBar();
+  statusState_ = statusLabel(sb, tr("Run state"), 110);
+  statusStep_ = statusLabel(sb, tr("Steps taken"), 90);
+  statusTime_ = statusLabel(sb, tr("Simulated time"), 90);
+  statusUnbalanced_ =
+      statusLabel(sb, tr("Unbalanced force ratio: mean |net force| / mean |contact force|"), 130);
+  statusRatio_ = statusLabel(sb, tr("Kinetic / elastic energy ratio"), 130);
+  statusRate_ = statusLabel(sb, tr("Steps per second of the simulation worker"), 90);
+  statusBeta_ = statusLabel(sb, tr("Bose-Einstein beta of the energies (maximum likelihood)"), 150);
+  statusProgress_ = new QProgressBar(sb);
+  statusProgress_->setRange(0, 1000);
+  statusProgress_->setMaximumWidth(160);
+  statusProgress_->setFormat(tr("equilibrium %p%"));
+  statusProgress_->setToolTip(
+      tr("Towards static equilibrium: the slowest of log(measure) / log(tolerance) "
+         "over the unbalanced force, the energy ratio and the wall stress error"));
+  for (QWidget* w : std::initializer_list<QWidget*>{statusState_, statusStep_, statusTime_, statusUnbalanced_,
+                                                    statusRatio_, statusRate_, statusBeta_})
+    sb->addPermanentWidget(w);
+  sb->addPermanentWidget(statusProgress_);
+}
+
+// ---- settings
+// ----------------------------------------------------------------------------------------------
+
+void MainWindow::loadSettings() {
+  QSettings& s = *settings_;
+  const QByteArray geo = s.value("window/geometry").toByteArray();
+  if (geo.isEmpty() || !restoreGeometry(geo)) {
+    const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1440, 900);
+    resize(std::min(1440, avail.width() - 40), std::min(900, avail.height() - 60));
+  }
+  restoreState(s.value("window/state").toByteArray());
+  mainSplitter_->restoreState(s.value("window/mainSplitter").toByteArray());
+  chartSplitter_->restoreState(s.value("window/chartSplitter").toByteArray());
+  threshold_->setValue(s.value("view/threshold", 0).toInt());
+  walls_->setChecked(s.value("view/walls", true).toBool());
+  spheres_->setChecked(s.value("view/spheres", true).toBool());
+  chains_->setChecked(s.value("view/chains", true).toBool());
+  coloring_->setCurrentIndex(std::clamp(s.value("view/coloring", 0).toInt(), 0, coloring_->count() - 1));
+  energyChart_->setAxisMode(static_cast<AxisMode>(std::clamp(s.value("charts/energyMode", 1).toInt(), 0, 2)));
+  forceChart_->setAxisMode(static_cast<AxisMode>(std::clamp(s.value("charts/forceMode", 1).toInt(), 0, 2)));
+  controls_->stepSizeBox()->setValue(s.value("run/stepSize", 100).toInt());
+  tabs_->setCurrentIndex(std::clamp(s.value("window/tab", 0).toInt(), 0, tabs_->count() - 1));
+  rebuildRecentMenu();
+}
+
+void MainWindow::saveSettings() {
+  QSettings& s = *settings_;
+  s.setValue("window/geometry", saveGeometry());
+  s.setValue("window/state", saveState());
+  s.setValue("window/mainSplitter", mainSplitter_->saveState());
+  s.setValue("window/chartSplitter", chartSplitter_->saveState());
+  s.setValue("window/tab", tabs_->currentIndex());
+  s.setValue("view/threshold", threshold_->value());
+  s.setValue("view/walls", walls_->isChecked());
+  s.setValue("view/spheres", spheres_->isChecked());
+  s.setValue("view/chains", chains_->isChecked());
+  s.setValue("view/coloring", coloring_->currentIndex());
+  s.setValue("charts/energyMode", static_cast<int>(energyChart_->axisMode()));
+  s.setValue("charts/forceMode", static_cast<int>(forceChart_->axisMode()));
+  s.setValue("run/stepSize", controls_->stepSizeBox()->value());
+  s.sync();
+}
+
+void MainWindow::addRecent(const QString& path) {
+  QStringList list = settings_->value("files/recent").toStringList();
+  const QString abs = QFileInfo(path).absoluteFilePath();
+  list.removeAll(abs);
+  list.prepend(abs);
+  while (list.size() > kMaxRecent) list.removeLast();
+  settings_->setValue("files/recent", list);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  const QStringList list = settings_->value("files/recent").toStringList();
+  int i = 0;
+  for (const QString& p : list) {
+    QAction* a = recentMenu_->addAction(QStringLiteral("&%1 %2").arg(++i).arg(QFileInfo(p).fileName()));
+    a->setToolTip(p);
+    a->setStatusTip(p);
+    connect(a, &QAction::triggered, this, [this, p] {
+      const QString err = openSample(p);
+      if (!err.isEmpty()) QMessageBox::warning(this, tr("Open sample"), err);
+    });
+  }
+  recentMenu_->setEnabled(!list.isEmpty());
+  if (!list.isEmpty()) {
+    recentMenu_->addSeparator();
+    recentMenu_->addAction(tr("Clear the list"), this, [this] {
+      settings_->setValue("files/recent", QStringList());
+      rebuildRecentMenu();
+    });
+  }
+}
+
+QString MainWindow::lastDir(const QString& key) const {
+  return settings_->value("dirs/" + key, QDir::homePath()).toString();
+}
+
+void MainWindow::setLastDir(const QString& key, const QString& path) {
+  const QFileInfo fi(path);
+  settings_->setValue("dirs/" + key, fi.isDir() ? fi.absoluteFilePath() : fi.absolutePath());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (sweep_->running()) {
+    // Finished samples are in the folder already: the same sweep resumes where it stopped.
+    sweep_->cancel();
+  }
+  saveSettings();
+  controller_->shutdown();
+  event->accept();
+}
+
+// ---- live data
+// ---------------------------------------------------------------------------------------------
+
+SessionSetup MainWindow::currentSetup() const {
+  return setup_;
+}
+
+void MainWindow::onFrame(std::shared_ptr<const LiveFrame> frame) {
+  const bool newSample = !frame_ || frame->status.generation != frame_->status.generation;
+  frame_ = frame;
+  view_->setSnapshot(frame->snapshot);
+  if (newSample) {
+    generation_ = frame->status.generation;
+    view_->resetCamera();
+    pickLabel_->setText(tr("Click a sphere or a force chain to read it."));
+    if (!fits_ || fits_->generation != generation_) {
+      energyChart_->clearCurves();
+      forceChart_->clearCurves();
+      energyChart_->setHistogramData({}, {}, {});
+      forceChart_->setHistogramData({}, {}, {});
+      energyTable_->clearRows();
+      forceTable_->clearRows();
+      statusBeta_->setText(QStringLiteral("β —"));
+    }
+  }
+  const LiveStatus& s = frame->status;
+  statusState_->setText(statusText(s));
+  statusState_->setStyleSheet(s.status == RunStatus::BlewUp ? "color: #b00020; font-weight: bold;"
+                              : s.status == RunStatus::Converged && !s.running
+                                  ? "color: #007a3d; font-weight: bold;"
+                                  : "");
+  statusStep_->setText(tr("step %1").arg(s.step));
+  statusTime_->setText(QStringLiteral("t = %1").arg(g(s.time)));
+  statusUnbalanced_->setText(tr("unbalanced %1").arg(g(s.unbalancedForce, 3)));
+  statusRatio_->setText(QStringLiteral("E_kin/E_el %1").arg(g(s.kineticRatio, 3)));
+  statusRate_->setText(s.running ? tr("%1 steps/s").arg(std::lround(s.stepsPerSecond)) : tr("— steps/s"));
+  statusProgress_->setValue(static_cast<int>(std::lround(1000 * s.progress)));
+  if (!s.message.empty() && !s.running) statusBar()->showMessage(QString::fromStdString(s.message), 15000);
+  setWindowTitle(
+      tr("Elaston Workbench — %1 spheres, p = %2, Kn = %3").arg(s.spheres).arg(g(s.pressure)).arg(g(s.kn)));
+  updateActions();
+  emit frameShown(frame);
+}
+
+void MainWindow::onFits(std::shared_ptr<const LiveFits> fits) {
+  if (!frame_ || fits->generation != frame_->status.generation) return;  // of a sample since replaced
+  fits_ = std::move(fits);
+  showFitsOnCharts();
+  const LiveFits& f = *fits_;
+  if (f.ok) {
+    energyTable_->setModelComparison(f.energyModels, &f.energyBeHist, &f.energyMbHist);
+    fitSummary_->setText(tr("%1 contacts at step %2 (fits took %3 s). %4")
+                             .arg(f.contacts)
+                             .arg(f.step)
+                             .arg(f.seconds, 0, 'f', 2)
+                             .arg(QString::fromStdString(f.energyModels.summary)));
+    const auto& be = f.energyModels.boseEinstein;
+    statusBeta_->setText(QStringLiteral("β = %1").arg(formatValueError(be.beta, be.betaError)));
+  } else {
+    energyTable_->clearRows();
+    fitSummary_->setText(QString::fromStdString(f.message));
+    statusBeta_->setText(QStringLiteral("β —"));
+  }
+  if (f.forceLawsOk) {
+    forceTable_->setForceLawComparison(f.forceLaws);
+    forceSummary_->setText(QString::fromStdString(f.forceLaws.verdict));
+  } else {
+    forceTable_->clearRows();
+    forceSummary_->setText(QString::fromStdString(f.forceLawMessage.empty() ? f.message : f.forceLawMessage));
+  }
+  emit fitsShown(fits_);
+}
+
+void MainWindow::showFitsOnCharts() {
+  if (!fits_) return;
+  const LiveFits& f = *fits_;
+  auto place = [](charts::HistogramChart* chart, const std::optional<stats::Histogram>& lin,
+                  const std::optional<stats::Histogram>& lg) {
+    const auto& h = chart->axisMode() == AxisMode::LogLog && lg ? lg : lin;
+    if (h) {
+      chart->setHistogram(*h, "contacts");
+      return true;
+    }
+    chart->setHistogramData({}, {}, {});
+    chart->clearCurves();
+    return false;
+  };
+  if (place(energyChart_, f.energyLinear, f.energyLog)) {
+    if (f.ok)
+      energyChart_->setFitCurves(f.energyModels);
+    else
+      energyChart_->clearCurves();
+  }
+  if (place(forceChart_, f.forceLinear, f.forceLog)) {
+    try {
+      forceChart_->setFitCurves(f.forceBeHist, f.forceMbHist, f.kn);
+    } catch (const std::exception&) {
+      forceChart_->clearCurves();
+    }
+  }
+}
+
+void MainWindow::onPicked(const view3d::PickResult& hit) {
+  using K = view3d::PickResult::Kind;
+  if (hit.kind == K::Chain) {
+    const Elaston& c = hit.contact;
+    auto who = [](std::int64_t id) {
+      static const char* walls[6] = {"wall x-", "wall x+", "wall y-", "wall y+", "wall z-", "wall z+"};
+      return id >= 0 ? tr("sphere %1").arg(id)
+                     : QString::fromLatin1(walls[std::clamp<std::int64_t>(-id - 1, 0, 5)]);
+    };
+    pickLabel_->setText(
+        tr("<b>Contact %1</b> (%2 – %3): normal force F = %4, overlap δ = %5, energy E = %6%7")
+            .arg(hit.elastonIndex)
+            .arg(who(c.a), who(c.b))
+            .arg(g(c.normalForce), g(c.overlap), g(c.energy))
+            .arg(frame_ && frame_->snapshot && frame_->snapshot->observables.meanContactForce > 0
+                     ? tr(", F/⟨F⟩ = %1")
+                           .arg(g(c.normalForce / frame_->snapshot->observables.meanContactForce, 3))
+                     : QString()));
+  } else if (hit.kind == K::Sphere) {
+    int contacts = 0;
+    double fmax = 0, fsum = 0, dmax = 0;
+    if (frame_ && frame_->snapshot) {
+      for (const Elaston& c : frame_->snapshot->elastons) {
+        if (c.a != hit.sphereId && c.b != hit.sphereId) continue;
+        ++contacts;
+        fmax = std::max(fmax, c.normalForce);
+        fsum += c.normalForce;
+        dmax = std::max(dmax, c.overlap);
+      }
+    }
+    pickLabel_->setText(tr("<b>Sphere %1</b>: %2 contacts, summed force %3 (largest %4), largest overlap %5, "
+                           "stored energy %6")
+                            .arg(hit.sphereId)
+                            .arg(contacts)
+                            .arg(g(fsum), g(fmax), g(dmax), g(hit.sphereEnergy)));
+  }
+}
+
+void MainWindow::onWorkerError(const QString& message) {
+  controls_->showMessage(message, true);
+  statusBar()->showMessage(message, 15000);
+}
+
+void MainWindow::onRebuildRequested() {
+  setup_ = controls_->setup();
+  controller_->rebuild(setup_);
+}
+
+void MainWindow::updateActions() {
+  const bool running = frame_ && frame_->status.running;
+  const bool blown = frame_ && frame_->status.status == RunStatus::BlewUp;
+  action(Action::Run)->setEnabled(!running && !blown);
+  action(Action::Pause)->setEnabled(running);
+  action(Action::Step)->setEnabled(!running && !blown);
+  const bool sweeping = sweep_->running();
+  action(Action::RunSweep)->setEnabled(!sweeping);
+  action(Action::CancelSweep)->setEnabled(sweeping);
+  if (auto* b = findChild<QPushButton*>("cancelSweepButton")) b->setEnabled(sweeping);
+}
+
+// ---- files
+// -------------------------------------------------------------------------------------------------
+
+QString MainWindow::openSample(const QString& path) {
+  try {
+    const std::string p = path.toStdString();
+    pipeline::LoadedState loaded = pipeline::readStateFile(p);
+    SessionSetup s;
+    s.experiment = pipeline::parseExperiment(loaded.meta.experimentJson, pipeline::Experiment{}, p);
+    s.task.id = loaded.meta.sampleId;
+    s.task.pressure = loaded.meta.pressure;
+    s.task.seed = loaded.meta.seed;
+    int pi = -1, si = -1;
+    if (std::sscanf(loaded.meta.sampleId.c_str(), "p%d_s%d", &pi, &si) == 2) {
+      s.task.pressureIndex = pi;
+      s.task.sampleIndex = si;
+    }
+    // The live Kn and tolerances are those of the state (the experiment's may predate a live change).
+    s.experiment.config.material.kn = loaded.state.config.material.kn;
+    auto sim = pipeline::simulationFromState(loaded.state);
+    setup_ = s;
+    controls_->setSetup(s);
+    controller_->adopt(s, std::move(sim));
+    currentPath_ = path;
+    addRecent(path);
+    setLastDir("samples", path);
+    statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
+    return {};
+  } catch (const std::exception& ex) {
+    return QString::fromUtf8(ex.what());
+  }
+}
+
+void MainWindow::saveSample(const QString& path) {
+  pendingSavePath_ = path;
+  controller_->requestState();
+}
+
+void MainWindow::onState(std::shared_ptr<const SavedState> state) {
+  if (pendingSavePath_.isEmpty()) return;
+  const QString path = pendingSavePath_;
+  pendingSavePath_.clear();
+  try {
+    pipeline::StateFileMeta meta;
+    meta.experimentJson = state->experimentJson;
+    meta.sampleId = state->task.id;
+    meta.pressure = state->task.pressure;
+    meta.seed = state->task.seed;
+    meta.status = state->status;
+    pipeline::writeStateFile(path.toStdString(), state->state, meta);
+  } catch (const std::exception& ex) {
+    emit saveFailed(QString::fromUtf8(ex.what()));
+    return;
+  }
+  currentPath_ = path;
+  addRecent(path);
+  setLastDir("samples", path);
+  statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+  emit sampleSaved(path, static_cast<quint64>(state->stateHash));
+}
+
+QString MainWindow::exportCharts(const QString& dir, int width, int height) {
+  try {
+    pipeline::makeDirectories(dir.toStdString());
+    const std::string d = dir.toStdString() + "/";
+    energyChart_->exportFigure(d + "energy_histogram.png", d + "energy_histogram.svg", width, height);
+    forceChart_->exportFigure(d + "force_histogram.png", d + "force_histogram.svg", width, height);
+    if (!sweepChart_->samples().empty()) {
+      sweepChart_->exportFigure(charts::SweepChart::Panel::BetaVsWork, d + "beta_vs_work.png",
+                                d + "beta_vs_work.svg", width, height);
+      sweepChart_->exportFigure(charts::SweepChart::Panel::EnergyVsInverseBeta,
+                                d + "energy_vs_inverse_beta.png", d + "energy_vs_inverse_beta.svg", width,
+                                height);
+    }
+    return {};
+  } catch (const std::exception& ex) {
+    return QString::fromUtf8(ex.what());
+  }
+}
+
+QString MainWindow::exportViewImage(const QString& path, int width, int height) {
+  try {
+    view_->saveImage(path, width, height);
+    return {};
+  } catch (const std::exception& ex) {
+    return QString::fromUtf8(ex.what());
+  }
+}
+
+QString MainWindow::exportElastonsCsv(const QString& path) {
+  if (!frame_ || !frame_->snapshot) return tr("no sample to export yet");
+  try {
+    pipeline::writeFileAtomic(path.toStdString(), elastonsCsv(*frame_->snapshot));
+    return {};
+  } catch (const std::exception& ex) {
+    return QString::fromUtf8(ex.what());
+  }
+}
+
+QString MainWindow::exportHistogramsCsv(const QString& dir) {
+  try {
+    pipeline::makeDirectories(dir.toStdString());
+    const std::string d = dir.toStdString() + "/";
+    pipeline::writeFileAtomic(d + "energy_histogram.csv", pipeline::figureCsv(energyChart_->figureSpec()));
+    pipeline::writeFileAtomic(d + "force_histogram.csv", pipeline::figureCsv(forceChart_->figureSpec()));
+    return {};
+  } catch (const std::exception& ex) {
+    return QString::fromUtf8(ex.what());
+  }
+}
+
+void MainWindow::openDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open sample"), lastDir("samples"),
+                                                    tr("Elaston state (*.h5 *.hdf5);;All files (*)"));
+  if (path.isEmpty()) return;
+  const QString err = openSample(path);
+  if (!err.isEmpty()) QMessageBox::warning(this, tr("Open sample"), err);
+}
+
+void MainWindow::saveAction(bool askPath) {
+  QString path = currentPath_;
+  if (askPath || path.isEmpty()) {
+    path = QFileDialog::getSaveFileName(
+        this, tr("Save sample"), lastDir("samples") + "/" + QString::fromStdString(setup_.task.id) + ".h5",
+        tr("Elaston state (*.h5)"));
+    if (path.isEmpty()) return;
+    if (QFileInfo(path).suffix().isEmpty()) path += ".h5";
+  }
+  interactiveSave_ = true;  // a failure is shown in a dialog (tests call saveSample directly)
+  saveSample(path);
+}
+
+void MainWindow::exportChartsDialog() {
+  const QString dir =
+      QFileDialog::getExistingDirectory(this, tr("Export charts into folder"), lastDir("exports"));
+  if (dir.isEmpty()) return;
+  setLastDir("exports", dir);
+  const QString err = exportCharts(dir);
+  if (!err.isEmpty())
+    QMessageBox::warning(this, tr("Export charts"), err);
+  else
+    statusBar()->showMessage(tr("Charts written to %1").arg(dir), 5000);
+}
+
+void MainWindow::exportViewDialog() {
+  QDialog dlg(this);
+  dlg.setWindowTitle(tr("Export 3D view"));
+  auto* form = new QFormLayout(&dlg);
+  auto* w = new QSpinBox(&dlg);
+  auto* h = new QSpinBox(&dlg);
+  for (QSpinBox* b : {w, h}) {
+    b->setRange(16, 16384);
+    b->setSuffix(tr(" px"));
+    b->setToolTip(tr("Accepted: 16 to 16384 pixels"));
+  }
+  w->setValue(settings_->value("export/viewWidth", 1920).toInt());
+  h->setValue(settings_->value("export/viewHeight", 1080).toInt());
+  form->addRow(tr("Width"), w);
+  form->addRow(tr("Height"), h);
+  auto* bb = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dlg);
+  form->addRow(bb);
+  connect(bb, &QDialogButtonBox::accepted, &dlg, &QDialog::accept);
+  connect(bb, &QDialogButtonBox::rejected, &dlg, &QDialog::reject);
+  if (dlg.exec() != QDialog::Accepted) return;
+  settings_->setValue("export/viewWidth", w->value());
+  settings_->setValue("export/viewHeight", h->value());
+  QString path = QFileDialog::getSaveFileName(
+      this, tr("Export 3D view"), lastDir("exports") + "/force_network.png", tr("PNG image (*.png)"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += ".png";
+  setLastDir("exports", path);
+  const QString err = exportViewImage(path, w->value(), h->value());
+  if (!err.isEmpty())
+    QMessageBox::warning(this, tr("Export 3D view"), err);
+  else
+    statusBar()->showMessage(tr("Wrote %1").arg(path), 5000);
+}
+
+void MainWindow::exportElastonsDialog() {
+  QString path = QFileDialog::getSaveFileName(this, tr("Export elastons"),
+                                              lastDir("exports") + "/elastons.csv", tr("CSV (*.csv)"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += ".csv";
+  setLastDir("exports", path);
+  const QString err = exportElastonsCsv(path);
+  if (!err.isEmpty())
+    QMessageBox::warning(this, tr("Export elastons"), err);
+  else
+    statusBar()->showMessage(tr("Wrote %1").arg(path), 5000);
+}
+
+void MainWindow::exportHistogramsDialog() {
+  const QString dir =
+      QFileDialog::getExistingDirectory(this, tr("Export histograms into folder"), lastDir("exports"));
+  if (dir.isEmpty()) return;
+  setLastDir("exports", dir);
+  const QString err = exportHistogramsCsv(dir);
+  if (!err.isEmpty())
+    QMessageBox::warning(this, tr("Export histograms"), err);
+  else
+    statusBar()->showMessage(tr("Histograms written to %1").arg(dir), 5000);
+}
+
+// ---- sweeps
+// ------------------------------------------------------------------------------------------------
+
+bool MainWindow::sweepRunning() const {
+  return sweep_->running();
+}
+
+bool MainWindow::startSweep(const pipeline::Experiment& e, const QString& dir, int jobs, QString* error) {
+  try {
+    e.validate();
+  } catch (const std::exception& ex) {
+    if (error) *error = QString::fromUtf8(ex.what());
+    return false;
+  }
+  if (!sweep_->start(e, dir.toStdString(), jobs)) {
+    if (error) *error = tr("a sweep is running already");
+    return false;
+  }
+  sweepChart_->clear();
+  sweepNotes_.clear();
+  sweepProgress_->setRange(0, static_cast<int>(pipeline::planSweep(e).size()));
+  sweepProgress_->setValue(0);
+  sweepLabel_->setText(tr("Sweep into %1: starting...").arg(dir));
+  updateActions();
+  return true;
+}
+
+void MainWindow::cancelSweep() {
+  if (!sweep_->running()) return;
+  sweep_->cancel();
+  sweepLabel_->setText(tr("Cancelling: the running samples stop at their next check..."));
+}
+
+void MainWindow::onSweepProgress(const pipeline::SweepProgress& p) {
+  sweepProgress_->setRange(0, static_cast<int>(p.total));
+  sweepProgress_->setValue(static_cast<int>(p.done + p.failed));
+  QString eta = p.etaSeconds >= 0 ? tr(", about %1 s left").arg(std::lround(p.etaSeconds)) : QString();
+  sweepLabel_->setText(tr("%1 of %2 samples done (%3 read back, %4 failed, %5 running), %6 s%7")
+                           .arg(p.done)
+                           .arg(p.total)
+                           .arg(p.skipped)
+                           .arg(p.failed)
+                           .arg(p.running)
+                           .arg(std::lround(p.elapsedSeconds))
+                           .arg(eta));
+}
+
+void MainWindow::onSweepFinished() {
+  updateActions();
+  const auto out = sweep_->outcome();
+  if (!out) return;
+  const QString dir = QString::fromStdString(out->dir);
+  if (!out->ok) {
+    sweepLabel_->setText(tr("Sweep failed: %1").arg(QString::fromStdString(out->error)));
+    emit sweepFinished(false, QString::fromStdString(out->error));
+    return;
+  }
+  if (out->result.cancelled) {
+    const QString m =
+        tr("Sweep cancelled: %1 samples are complete in %2; run the same sweep again to resume.")
+            .arg(out->result.records.size())
+            .arg(dir);
+    sweepLabel_->setText(m);
+    emit sweepFinished(false, m);
+    return;
+  }
+  if (!out->analysed) {
+    const QString m =
+        tr("Sweep finished, but no analysis: %1").arg(QString::fromStdString(out->analysisError));
+    try {
+      pipeline::writeFileAtomic(out->dir + "/summary.csv",
+                                pipeline::summaryCsv(out->result.records, out->analysis));
+    } catch (const std::exception&) {
+    }
+    sweepLabel_->setText(m);
+    emit sweepFinished(false, m);
+    return;
+  }
+  // Figures are drawn here, in the GUI thread, once the sweep is over (QtCharts and VTK are GUI-thread).
+  const pipeline::Experiment& e = out->experiment;
+  std::vector<std::string> images;
+  if (e.outputs.image3d && e.outputs.state) {
+    const pipeline::SampleRecord* pick = nullptr;
+    for (const auto& r : out->result.records)
+      if (r.converged && (!pick || r.task.pressure > pick->task.pressure)) pick = &r;
+    if (pick) {
+      try {
+        const auto loaded = pipeline::readStateFile(out->dir + "/samples/" + pick->task.id + "/state.h5");
+        const auto sim = pipeline::simulationFromState(loaded.state);
+        pipeline::makeDirectories(out->dir + "/figures");
+        view3d::renderForceNetworkPng(*sim->snapshot(), out->dir + "/figures/force_network.png",
+                                      e.outputs.figureWidth, e.outputs.figureHeight, view_->options());
+        images.push_back("force_network.png");
+      } catch (const std::exception& ex) {
+        sweepNotes_ << tr("no 3D image: %1").arg(QString::fromUtf8(ex.what()));
+      }
+    }
+  }
+  charts::QtChartsFigureRenderer renderer;
+  try {
+    const auto res = pipeline::writeStudyOutputs(e, out->dir, out->result, out->analysis, &renderer, images);
+    for (const auto& n : res.notes) sweepNotes_ << QString::fromStdString(n);
+  } catch (const std::exception& ex) {
+    const QString m =
+        tr("Sweep finished, but its outputs could not be written: %1").arg(QString::fromUtf8(ex.what()));
+    sweepLabel_->setText(m);
+    emit sweepFinished(false, m);
+    return;
+  }
+  sweepChart_->setEnsemble(out->analysis.ensemble);
+  const QString m =
+      tr("Sweep finished: %1 samples (%2 run now, %3 read back, %4 failed) in %5; report.html written.")
+          .arg(out->result.records.size())
+          .arg(out->result.ran)
+          .arg(out->result.skipped)
+          .arg(out->result.failed)
+          .arg(dir);
+  sweepLabel_->setText(m);
+  sweepProgress_->setValue(sweepProgress_->maximum());
+  emit sweepFinished(true, m);
+}
+
+void MainWindow::sweepDialog() {
+  if (sweep_->running()) return;
+  QDialog dlg(this);
+  dlg.setWindowTitle(tr("Run a pressure sweep"));
+  auto* form = new QFormLayout(&dlg);
+  const pipeline::Experiment base = controls_->setup().experiment;
+  auto* dirRow = new QWidget(&dlg);
+  auto* dl = new QHBoxLayout(dirRow);
+  dl->setContentsMargins(0, 0, 0, 0);
+  auto* dirEdit =
+      new QLineEdit(settings_->value("sweep/dir", QDir::homePath() + "/elaston-study").toString(), dirRow);
+  auto* browse = new QPushButton(tr("Browse..."), dirRow);
+  dl->addWidget(dirEdit, 1);
+  dl->addWidget(browse);
+  connect(browse, &QPushButton::clicked, &dlg, [&] {
+    const QString d = QFileDialog::getExistingDirectory(&dlg, tr("Sweep folder"), dirEdit->text());
+    if (!d.isEmpty()) dirEdit->setText(d);
+  });
+  form->addRow(tr("Output folder"), dirRow);
+  auto* from = new LogSpinBox(&dlg);
+  from->setRange(1e-4, 1e6);
+  from->setValue(base.sweep.pressureFrom);
+  auto* to = new LogSpinBox(&dlg);
+  to->setRange(1e-4, 1e6);
+  to->setValue(base.sweep.pressureTo);
+  auto* count = new QSpinBox(&dlg);
+  count->setRange(1, 1000);
+  count->setValue(base.sweep.pressureCount);
+  auto* samples = new QSpinBox(&dlg);
+  samples->setRange(1, 10000);
+  samples->setValue(base.sweep.samples);
+  auto* jobs = new QSpinBox(&dlg);
+  jobs->setRange(1, std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+  jobs->setValue(jobs->maximum());
+  auto* boots = new QSpinBox(&dlg);
+  boots->setRange(0, 100000);
+  boots->setValue(base.outputs.bootstrapReplicas);
+  from->setToolTip(tr("Accepted: > 0"));
+  to->setToolTip(tr("Accepted: >= the first pressure"));
+  count->setToolTip(tr("Accepted: 1 to 1000 pressures, geometrically spaced"));
+  samples->setToolTip(tr("Accepted: 1 to 10000 random samples per pressure"));
+  boots->setToolTip(tr("Accepted: 0 to 100000 parametric-bootstrap replicas per pressure"));
+  form->addRow(tr("First pressure"), from);
+  form->addRow(tr("Last pressure"), to);
+  form->addRow(tr("Pressures"), count);
+  form->addRow(tr("Samples per pressure"), samples);
+  form->addRow(tr("Samples at once"), jobs);
+  form->addRow(tr("Bootstrap replicas"), boots);
+  auto* note = new QLabel(tr("The sample, material and relaxation are those of the panel. A folder that "
+                             "holds the same sweep is resumed."),
+                          &dlg);
+  note->setWordWrap(true);
+  form->addRow(note);
+  auto* err = new QLabel(&dlg);
+  err->setStyleSheet("color: #b00020;");
+  err->setWordWrap(true);
+  form->addRow(err);
+  auto* bb = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dlg);
+  bb->button(QDialogButtonBox::Ok)->setText(tr("Run"));
+  form->addRow(bb);
+  connect(bb, &QDialogButtonBox::rejected, &dlg, &QDialog::reject);
+  connect(bb, &QDialogButtonBox::accepted, &dlg, [&] {
+    pipeline::Experiment e = base;
+    e.sweep.pressures.clear();
+    e.sweep.pressureFrom = from->value();
+    e.sweep.pressureTo = to->value();
+    e.sweep.pressureCount = count->value();
+    e.sweep.samples = samples->value();
+    e.outputs.bootstrapReplicas = boots->value();
+    if (dirEdit->text().trimmed().isEmpty()) {
+      err->setText(tr("Choose an output folder."));
+      return;
+    }
+    QString why;
+    if (!startSweep(e, dirEdit->text().trimmed(), jobs->value(), &why)) {
+      err->setText(tr("Refused: %1").arg(why));
+      return;
+    }
+    settings_->setValue("sweep/dir", dirEdit->text().trimmed());
+    tabs_->setCurrentIndex(2);
+    dlg.accept();
+  });
+  dlg.exec();
+}
+
+}  // namespace elaston::window
