@@ -171,3 +171,39 @@ TEST(FitTable, ForceLawComparisonWithTheTailApart) {
   QApplication::processEvents();
   saveGrab(t, "fit_table_forces.png");
 }
+
+TEST(FitTable, BoseEinsteinAtItsBoundShowsTheOneSidedLimit) {
+  stats::ModelComparison cmp;
+  cmp.boseEinstein.ok = true;
+  cmp.boseEinstein.beta = 5.02;
+  cmp.boseEinstein.betaError = 0.05;
+  cmp.boseEinstein.mu = -1e-9;
+  cmp.boseEinstein.atBoundary = true;
+  cmp.boseEinstein.muLowerLimit95 = -0.03112;
+  cmp.maxwellBoltzmann.ok = true;
+  cmp.maxwellBoltzmann.beta = 7.1;
+  cmp.maxwellBoltzmann.betaError = 0.04;
+  stats::ModelScore be, mb;
+  be.model = stats::ModelKind::BoseEinstein;
+  be.ok = true;
+  be.note = "mu at its bound";
+  mb.model = stats::ModelKind::MaxwellBoltzmann;
+  mb.ok = true;
+  cmp.scores = {be, mb};
+  cmp.bestByAicc = stats::ModelKind::BoseEinstein;
+  FitTable t;
+  t.setModelComparison(cmp);
+  ASSERT_EQ(t.rowCount(), 2);
+  EXPECT_EQ(t.cellText(0, FitTable::Parameters),
+            "beta = 5.020 ± 0.050, mu = " + charts::formatNumber(-1e-9, 4) +
+                " (at the bound 0-; mu > -0.0311 at 95%)");
+  EXPECT_EQ(t.cellText(1, FitTable::Parameters), "beta = 7.100 ± 0.040");
+  // Degenerate to MB without a limit: the remark alone.
+  cmp.boseEinstein.atBoundary = false;
+  cmp.boseEinstein.degenerateToMB = true;
+  cmp.boseEinstein.mu = -INFINITY;
+  cmp.boseEinstein.muUpperLimit95 = NAN;
+  t.setModelComparison(cmp);
+  EXPECT_EQ(t.cellText(0, FitTable::Parameters), "beta = 5.020 ± 0.050, mu = -∞ (MB limit)");
+  EXPECT_TRUE(t.item(0, FitTable::Aicc)->toolTip().startsWith("mu at its bound"));
+}

@@ -18,8 +18,12 @@ std::string joinNotes(const std::string& a, const std::string& b) {
   return a + "\n" + b;
 }
 
-std::string limitText(const char* relation, double limit) {
-  return std::string("mu ") + relation + " " + formatNumber(limit, 3).toStdString() + " at 95%";
+/// "at the bound 0-; mu > -0.031 at 95%" (the limit left out when the fit gave none).
+std::string boundRemark(const char* bound, const char* relation, double limit) {
+  std::string s = bound;
+  if (std::isfinite(limit))
+    s += std::string("; mu ") + relation + " " + formatNumber(limit, 3).toStdString() + " at 95%";
+  return s;
 }
 
 const char* energyModelName(stats::ModelKind m) {
@@ -105,9 +109,9 @@ std::vector<FitTableRow> fitTableRows(const stats::ModelComparison& comparison,
         const auto& f = comparison.boseEinstein;
         r.parameters.push_back({"beta", f.beta, f.betaError, {}});
         if (f.atBoundary) {
-          r.parameters.push_back({"mu", f.mu, kNan, "at the bound 0-; " + limitText(">", f.muLowerLimit95)});
+          r.parameters.push_back({"mu", f.mu, kNan, boundRemark("at the bound 0-", ">", f.muLowerLimit95)});
         } else if (f.degenerateToMB) {
-          r.parameters.push_back({"mu", f.mu, kNan, "MB limit; " + limitText("<", f.muUpperLimit95)});
+          r.parameters.push_back({"mu", f.mu, kNan, boundRemark("MB limit", "<", f.muUpperLimit95)});
         } else {
           r.parameters.push_back({"mu", f.mu, f.muError, {}});
         }
