@@ -281,3 +281,28 @@ TEST(FigureRenderer, RefusesToDrawOffTheGuiThread) {
   EXPECT_NE(message.find("GUI thread"), std::string::npos) << message;
   EXPECT_FALSE(QFileInfo::exists(QString::fromStdString(png)));
 }
+
+TEST(FigureRenderer, ExponentLabelsAreTypesetWithSuperscripts) {
+  OutDir out;
+  pipeline::FigureSpec spec;
+  spec.xLabel = "E";
+  spec.yLabel = "P(E)";
+  spec.xScale = pipeline::AxisScale::Log;
+  spec.yScale = pipeline::AxisScale::Log;
+  pipeline::FigureSeries s;
+  s.name = "contacts";
+  for (int i = 0; i <= 40; ++i) {
+    s.x.push_back(1e-8 * std::pow(10.0, 0.1 * i));  // 1e-8 .. 1e-4
+    s.y.push_back(1e6 * std::exp(-s.x.back() / 1e-5));
+  }
+  spec.series = {s};
+  const std::string svg = out.file("exponents.svg");
+  charts::QtChartsFigureRenderer().write(spec, out.file("exponents.png"), svg);
+  const std::string text = readAll(svg);
+  // 10 and a superscript −6 (U+2212), never the printf form.
+  EXPECT_EQ(text.find(">1e-06<"), std::string::npos);
+  EXPECT_EQ(text.find("1e-0"), std::string::npos);
+  EXPECT_NE(text.find(">10</text>"), std::string::npos);
+  EXPECT_NE(text.find(">−6</text>"), std::string::npos);
+  EXPECT_NE(text.find(">−8</text>"), std::string::npos);
+}

@@ -45,7 +45,7 @@ QString toChartRichText(const QString& text);
 /// A "nice" step (1, 2 or 5 times a power of ten) that splits `span` into about `target` intervals.
 double niceStep(double span, int target);
 /// printf format for the tick labels of a linear axis over [lo, hi] with major step `step`:
-/// fixed decimals just fine enough for the step, scientific for magnitudes >= 1e5 or < 1e-3.
+/// fixed decimals just fine enough for the step, scientific for magnitudes >= 1e6 or < 1e-3.
 QString linearLabelFormat(double lo, double hi, double step);
 /// printf format for the decade labels of a log axis over [lo, hi]: "%g" (0.0001, 0.01, 1, 100) when every
 /// decade is within [1e-4, 1e5], otherwise "%.0e" (1e-05, 1e+06) so the labels of one axis agree.

@@ -3,12 +3,14 @@
 #include <QBrush>
 #include <QGraphicsItem>
 #include <QGraphicsLayout>
+#include <QGraphicsTextItem>
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QLogValueAxis>
 #include <QPainter>
 #include <QPen>
+#include <QRegularExpression>
 #include <QScatterSeries>
 #include <QValueAxis>
 #include <algorithm>
@@ -506,6 +508,50 @@ void FigureChart::updateLegendPlacement() {
   lg->setGeometry(QRectF(corners[static_cast<std::size_t>(best)], box));
   lg->update();
   placingLegend_ = false;
+}
+
+int FigureChart::typesetExponentLabels() {
+  // "1e-05", "2.5e+06", "-1.0e-03": what the printf formats of chart_style.h give outside 1e-4 .. 1e5.
+  static const QRegularExpression exponential(
+      QStringLiteral("^\\s*(-?)([0-9]+(?:\\.[0-9]+)?)e([+-])0*([0-9]+)\\s*$"));
+  const QRectF area = plotArea();
+  int done = 0;
+  const QList<QGraphicsItem*> top = childItems();
+  std::vector<QGraphicsItem*> stack(top.begin(), top.end());
+  while (!stack.empty()) {
+    QGraphicsItem* item = stack.back();
+    stack.pop_back();
+    for (QGraphicsItem* c : item->childItems()) stack.push_back(c);
+    auto* text = dynamic_cast<QGraphicsTextItem*>(item);
+    if (!text || !text->isVisible()) continue;
+    const auto m = exponential.match(text->toPlainText());
+    if (!m.hasMatch()) continue;
+    const QRectF before = text->mapRectToScene(text->boundingRect());
+    // Axis labels only: left of the plot area (y) or below it (x).
+    const bool yLabel = before.right() <= area.left() + 1.0;
+    const bool xLabel = before.top() >= area.bottom() - 1.0;
+    if (!yLabel && !xLabel) continue;
+    const QString sign = m.captured(1).isEmpty() ? QString() : QStringLiteral("−");
+    const QString mantissa = m.captured(2);
+    const QString exponent = (m.captured(3) == u'-' ? QStringLiteral("−") : QString()) + m.captured(4);
+    QString html;
+    if (mantissa.toDouble() == 0.0) {
+      html = QStringLiteral("0");
+    } else if (mantissa == u'1' && (yLabel ? spec_.yScale : spec_.xScale) == AxisScale::Log) {
+      html = sign + QStringLiteral("10<sup>") + exponent + QStringLiteral("</sup>");
+    } else {
+      html = sign + mantissa + QStringLiteral("×10<sup>") + exponent + QStringLiteral("</sup>");
+    }
+    text->setTextWidth(-1);
+    text->setHtml(html);
+    const QRectF after = text->mapRectToScene(text->boundingRect());
+    // Keep the right edge and vertical centre (y axis) or the centre and top (x axis).
+    const double dx = yLabel ? before.right() - after.right() : before.center().x() - after.center().x();
+    const double dy = yLabel ? before.center().y() - after.center().y() : before.top() - after.top();
+    text->moveBy(dx, dy);
+    ++done;
+  }
+  return done;
 }
 
 void FigureChart::setLabels(const std::string& title, const std::string& xLabel, const std::string& yLabel) {

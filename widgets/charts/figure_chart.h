@@ -96,6 +96,13 @@ class FigureChart : public QChart {
   /// itself on every change. Public so a renderer can call it after a synchronous layout.
   void updateLegendPlacement();
 
+  /// Typesets the tick labels QtCharts printed in exponent form (see linearLabelFormat and logLabelFormat):
+  /// "1e-05" on a log axis as 10⁻⁵, "2.5e+06" as 2.5×10⁶, with a real superscript, in place and keeping
+  /// their alignment. QtCharts writes its labels afresh at every layout, so call this after the last layout,
+  /// right before painting (the renderer does); live charts keep the printf labels. Returns the number of
+  /// labels typeset.
+  int typesetExponentLabels();
+
  private:
   struct Bar {
     double x, lo, hi;

@@ -73,6 +73,7 @@ QtChartsFigureRenderer::Rendered QtChartsFigureRenderer::render(const pipeline::
   if (chart->layout()) chart->layout()->activate();
   QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
   chart->updateLegendPlacement();
+  chart->typesetExponentLabels();
 
   Rendered out;
   if (png) {
