@@ -9,10 +9,10 @@
 #include "program/cli.h"
 
 #ifdef HAVE_ELASTON_CHARTS
-#include "charts/figure_renderer.h"
+#include "charts/qtcharts_figure_renderer.h"
 #endif
 #ifdef HAVE_ELASTON_VIEW3D
-#include "view3d/force_network_image.h"
+#include "elaston/view3d/render_png.h"
 #endif
 #ifdef HAVE_ELASTON_WINDOW
 #include "window/workbench.h"

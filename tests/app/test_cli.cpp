@@ -96,6 +96,15 @@ TEST(Cli, QuickPresetWritesEveryOutput) {
     EXPECT_GT(distinctColours(img), 4u) << f;
     EXPECT_TRUE(fileExists(d / ("figures/" + f + ".svg"))) << f;
   }
+  // The 3D force network: drawn when a display (or Xvfb, as scripts/test.sh gives) is there.
+  const char* display = std::getenv("DISPLAY");
+  if (display && *display) {
+    QImage net(QString::fromStdString(d / "figures/force_network.png"));
+    ASSERT_FALSE(net.isNull()) << r.output;
+    EXPECT_GT(distinctColours(net), 50u);
+  } else {
+    EXPECT_NE(r.output.find("no display"), std::string::npos) << r.output;
+  }
   const std::string html = readFile(d / "report.html");
   EXPECT_NE(html.find("5.13"), std::string::npos);
   EXPECT_NE(html.find("figures/force_linlin.png"), std::string::npos);
