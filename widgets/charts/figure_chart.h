@@ -132,7 +132,7 @@ class FigureChart : public QChart {
   friend class ErrorBarItem;
   friend class FrameItem;
 
-  pipeline::FigureSpec spec_;  ///< labels, scales, ranges; series mirrored from entries_
+  pipeline::FigureSpec spec_;  ///< the raw data, labels, scales, ranges; entries_[i] draws spec_.series[i]
   std::vector<Entry> entries_;
   std::array<QAbstractAxis*, 2> xAxes_{}, yAxes_{};  ///< [0] QValueAxis, [1] QLogValueAxis
   QAbstractAxis* xAxis_ = nullptr;                   ///< the one shown
