@@ -34,6 +34,70 @@ std::string pm(double v, double e) {
 }
 }  // namespace
 
+std::string verdictHtml(const StudyAnalysis& a) {
+  const auto& P = a.ensemble.pressures;
+  std::size_t n = 0, atBound = 0, degenerate = 0, beBest = 0, mbBest = 0, gammaBest = 0, letterMuOk = 0,
+              fl = 0;
+  std::map<std::string, std::size_t> forceBest;
+  double minW = 1, maxW = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const auto& ml = P[i].pooled.ml;
+    if (!P[i].pooled.ok) continue;
+    ++n;
+    atBound += ml.boseEinstein.atBoundary;
+    degenerate += ml.boseEinstein.degenerateToMB;
+    beBest += ml.bestByAicc == stats::ModelKind::BoseEinstein;
+    mbBest += ml.bestByAicc == stats::ModelKind::MaxwellBoltzmann;
+    gammaBest += ml.bestByAicc == stats::ModelKind::Gamma;
+    for (auto& sc : ml.scores)
+      if (sc.model == stats::ModelKind::BoseEinstein && std::isfinite(sc.akaikeWeight))
+        minW = std::min(minW, sc.akaikeWeight), maxW = std::max(maxW, sc.akaikeWeight);
+    const auto& L = P[i].pooled.letterBe.forceFit;
+    // The letter's mu is finite and negative, more than 2 sigma from 0.
+    if (L.ok && std::isfinite(L.mu) && std::isfinite(L.muError) && L.mu < -2 * L.muError) ++letterMuOk;
+    if (i < a.extras.size() && a.extras[i].forceLaws.ok) {
+      ++fl;
+      ++forceBest[stats::toString(a.extras[i].forceLaws.bestByAicc)];
+    }
+  }
+  std::string h = "<ul>\n";
+  h += "<li>Unbinned maximum likelihood: at " + std::to_string(atBound) + " of " + std::to_string(n) +
+       " pressures the Bose-Einstein fit of the energies runs to its bound mu &rarr; 0&minus; (mu = 0 is the "
+       "largest value the law allows); at " +
+       std::to_string(degenerate) + " it runs to the Maxwell-Boltzmann limit mu &rarr; &minus;&infin;. ";
+  if (atBound == n && n > 0)
+    h += "The data do not support a finite negative mu such as the letter's &minus;0.0056 &plusmn; 0.0009.";
+  h += "</li>\n<li>Preferred energy law by AICc (BE, MB, free-shape gamma): BE at " + std::to_string(beBest) +
+       ", MB at " + std::to_string(mbBest) + ", gamma at " + std::to_string(gammaBest) + " of " +
+       std::to_string(n) + " pressures; the Akaike weight of BE ranges from " + brief(minW) + " to " +
+       brief(maxW) + ".</li>\n";
+  h += "<li>The letter's own procedure (weighted least squares on the force histogram) on our contacts gives "
+       "a "
+       "mu more than 2 standard errors below 0 at " +
+       std::to_string(letterMuOk) + " of " + std::to_string(n) +
+       " pressures. Its R<sup>2</sup> is close to 1 whatever the law, so it does not discriminate between "
+       "laws "
+       "(the table below gives it for BE and MB).</li>\n";
+  if (fl) {
+    h += "<li>Force laws (f = F/&lt;F&gt;, maximum likelihood, AICc): preferred ";
+    bool first = true;
+    for (auto& [name, k] : forceBest) {
+      h += (first ? "" : ", ") + name + " at " + std::to_string(k);
+      first = false;
+    }
+    h += " of " + std::to_string(fl) + " pressures.</li>\n";
+  }
+  h += "</ul>\n<p>" +
+       std::string(
+           beBest == n && atBound < n
+               ? "On these data the Bose-Einstein law is preferred at every pressure."
+               : "On these data the Bose-Einstein law, as the letter states it (finite negative mu), is not "
+                 "borne out: where BE fits, it does so at its mu = 0 boundary, and other laws are preferred "
+                 "at the pressures listed above.") +
+       " These statements are computed from the fits of this run, not written in advance.</p>";
+  return h;
+}
+
 std::string compareWithLetter(double ours, double oursError, double letter, double letterError) {
   if (!std::isfinite(ours)) return "not available";
   const double s =
@@ -70,8 +134,11 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
        "<code>summary.csv</code>; every fit in <code>fits.csv</code>; the data behind each figure in "
        "<code>histograms/</code>.</p>\n";
 
-  // ---- The letter's numbers beside ours ----
+  // ---- The verdict, in plain words, computed from the fits below ----
   const auto& P = a.ensemble.pressures;
+  h += "<h2>Verdict on the letter's claim</h2>\n" + verdictHtml(a) + "\n";
+
+  // ---- The letter's numbers beside ours ----
   h +=
       "<h2>Our numbers beside the letter's</h2>\n<p>The letter fits the force histogram by least squares and "
       "quotes beta = 5.13 &plusmn; 0.12, mu = &minus;0.0056 &plusmn; 0.0009, R<sup>2</sup> = 0.999. It does "

@@ -20,6 +20,9 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
                        const std::vector<NamedFigure>& figures, const std::vector<std::string>& extraImages,
                        const std::vector<std::string>& notes, const std::string& speedErrorCsv);
 
+/// The verdict on the letter's claim in plain words (an HTML list), computed from the analysis.
+std::string verdictHtml(const StudyAnalysis& a);
+
 /// In plain words: how far our value is from the letter's, in combined standard errors.
 std::string compareWithLetter(double ours, double oursError, double letter, double letterError);
 

@@ -1,4 +1,7 @@
 // elaston: the workbench window with no arguments (when a display is there), else the command line.
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <QApplication>
 #include <cstdlib>
 #include <iostream>
@@ -40,6 +43,12 @@ int main(int argc, char** argv) {
   // Headless: QtCharts draws offscreen (it needs a QApplication, not an X server). VTK, for the 3D
   // image, opens its own X connection when DISPLAY is set.
   if (!std::getenv("QT_QPA_PLATFORM")) setenv("QT_QPA_PLATFORM", "offscreen", 1);
+  if (!std::getenv("XDG_RUNTIME_DIR")) {
+    // What Qt falls back to anyway, without its warning on every headless run.
+    const std::string dir = "/tmp/runtime-" + std::to_string(::getuid());
+    ::mkdir(dir.c_str(), 0700);
+    setenv("XDG_RUNTIME_DIR", dir.c_str(), 1);
+  }
   int qargc = 1;
   QApplication app(qargc, argv);
   elaston::cli::Services services;
