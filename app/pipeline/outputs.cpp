@@ -204,9 +204,18 @@ FigureSeries histogramSeries(const std::vector<double>& data, bool logBins, cons
   stats::HistogramOptions ho;
   ho.scale = logBins ? stats::BinScale::Logarithmic : stats::BinScale::Linear;
   if (logBins) ho.bins = 40;
-  const auto h = stats::Histogram::fromData(data, ho);
+  // Log bins cannot hold a zero (a contact at exactly zero force or energy): those are left out of the
+  // log-binned figures and counted in the legend; the density is normalised over the values drawn.
+  std::vector<double> positive;
+  if (logBins)
+    for (double x : data)
+      if (x > 0) positive.push_back(x);
+  const std::size_t dropped = logBins ? data.size() - positive.size() : 0;
   FigureSeries s;
-  s.name = name;
+  if ((logBins ? positive.size() : data.size()) < 2) return s;
+  const auto h = stats::Histogram::fromData(logBins ? positive : data, ho);
+  if (dropped) s.name = name + ", " + std::to_string(dropped) + " at zero left out";
+  if (!dropped) s.name = name;
   s.style = FigureSeries::Style::Points;
   s.color = color;
   for (const auto& b : h.bins(true)) {

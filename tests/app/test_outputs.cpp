@@ -1,0 +1,96 @@
+// Outputs: the figures' data from fits (log bins never see a zero), fits.csv rows, the report's verdict.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "elaston/stats/distributions.h"
+#include "elaston/stats/sampling.h"
+#include "pipeline/analysis.h"
+#include "pipeline/files.h"
+#include "pipeline/outputs.h"
+#include "pipeline/report.h"
+
+using namespace elaston;
+using namespace elaston::pipeline;
+
+namespace {
+/// Energies drawn from a BE law (beta 5, mu -0.05), forces F = sqrt(2 Kn E), and a few contacts at zero.
+void draw(std::vector<double>& e, std::vector<double>& f, double kn, std::size_t n) {
+  const stats::BoseEinsteinEnergy law(5.0, -0.05);
+  std::uint64_t x = 12345;
+  for (std::size_t i = 0; i < n; ++i) {
+    x = x * 6364136223846793005ull + 1442695040888963407ull;
+    const double u = (static_cast<double>(x >> 11) + 0.5) / 9007199254740992.0;
+    const double E = law.quantile(u);
+    e.push_back(E);
+    f.push_back(std::sqrt(2 * kn * E));
+  }
+  for (int i = 0; i < 5; ++i) e.push_back(1e-3), f.push_back(0.0);  // dashpot-clipped forces
+}
+}  // namespace
+
+TEST(Outputs, FiguresOfContactsWithZeroForcesAreDrawnWithoutThem) {
+  std::vector<double> e, f;
+  const double kn = 1e4;
+  draw(e, f, kn, 4000);
+  const ContactAnalysis c = analyseContacts(e, f, kn, 0, 1);
+  const auto figs = contactFigures(c, 800, 600, "");
+  ASSERT_EQ(figs.size(), 5u);
+  for (const auto& fig : figs) {
+    ASSERT_FALSE(fig.spec.series.empty()) << fig.name;
+    const auto& data = fig.spec.series[0];
+    EXPECT_GT(data.x.size(), 5u) << fig.name;
+    if (fig.spec.xScale == AxisScale::Log) {
+      for (double x : data.x) EXPECT_GT(x, 0) << fig.name;
+    }
+    if (fig.name == "force_loglog") {
+      EXPECT_NE(data.name.find("5 at zero left out"), std::string::npos) << data.name;
+    }
+    // The BE curve follows the histogram: at the bin of the mode, within 20%.
+    if (fig.name == "energy_linlin") {
+      ASSERT_GE(fig.spec.series.size(), 2u);
+      const auto& be = fig.spec.series[1];
+      EXPECT_EQ(be.style, FigureSeries::Style::Line);
+      const stats::BoseEinsteinEnergy fitted(c.fits.ml.boseEinstein.beta, c.fits.ml.boseEinstein.mu);
+      for (std::size_t i = 0; i < data.x.size(); ++i) {
+        if (data.x[i] > 0.1 && data.x[i] < 0.5) {
+          EXPECT_NEAR(data.y[i], fitted.pdf(data.x[i]), 0.2 * data.y[i]);
+        }
+      }
+    }
+  }
+  // The BE fit recovers the law it was drawn from.
+  EXPECT_NEAR(c.fits.ml.boseEinstein.beta, 5.0, 3 * c.fits.ml.boseEinstein.betaError);
+  // The data behind each figure read back as CSV with the same points.
+  const CsvTable t = parseCsv(figureCsv(figs[0].spec), "csv");
+  std::size_t points = 0;
+  for (auto& s : figs[0].spec.series) points += s.x.size();
+  EXPECT_EQ(t.rows.size(), points);
+}
+
+TEST(Outputs, FitsCsvHasEveryModelWithFiniteParameters) {
+  std::vector<double> e, f;
+  draw(e, f, 1e4, 3000);
+  const ContactAnalysis c = analyseContacts(e, f, 1e4, 0, 1);
+  const CsvTable t =
+      parseCsv(fitsCsvHeader() + fitsCsvRows(std::nan(""), std::nan(""), c.fits, c.extras), "fits");
+  std::set<std::string> seen;
+  for (auto& row : t.rows) {
+    const std::string key = row[2] + "/" + row[3] + "/" + row[4];
+    seen.insert(key);
+    if (row[static_cast<std::size_t>(t.column("ok"))] == "1") {
+      EXPECT_TRUE(std::isfinite(std::stod(row[static_cast<std::size_t>(t.column("value1"))]))) << key;
+    }
+  }
+  for (const char* k : {"BoseEinstein/ml/energy", "MaxwellBoltzmann/ml/energy", "Gamma/ml/energy",
+                        "BoseEinstein/letter_histogram/force", "Radjai/ml/f=F/<F>", "QModel/ml/f=F/<F>",
+                        "MuethJaegerNagel/ml/f=F/<F>", "StretchedExponentialTail/ml_tail/f=F/<F>"})
+    EXPECT_TRUE(seen.count(k)) << k;
+}
+
+TEST(Outputs, LetterComparisonInCombinedErrors) {
+  EXPECT_NE(compareWithLetter(5.13, 0.12, 5.13, 0.12).find("+0.0"), std::string::npos);
+  EXPECT_NE(compareWithLetter(5.13 + 10 * 0.17, 0.12, 5.13, 0.12).find("disagrees"), std::string::npos);
+  EXPECT_NE(compareWithLetter(5.13 + 3 * 0.17, 0.12, 5.13, 0.12).find("tension"), std::string::npos);
+}
