@@ -99,7 +99,9 @@ std::string verdictHtml(const StudyAnalysis& a) {
 }
 
 std::string compareWithLetter(double ours, double oursError, double letter, double letterError) {
-  if (!std::isfinite(ours)) return "not available";
+  if (!std::isfinite(ours)) return "not available (the fit did not converge)";
+  if (!std::isfinite(oursError) || oursError > std::fabs(ours))
+    return "uninformative: our error (" + brief(oursError) + ") exceeds the value";
   const double s =
       std::sqrt((std::isfinite(oursError) ? oursError * oursError : 0.0) + letterError * letterError);
   const double z = (ours - letter) / s;

@@ -93,4 +93,7 @@ TEST(Outputs, LetterComparisonInCombinedErrors) {
   EXPECT_NE(compareWithLetter(5.13, 0.12, 5.13, 0.12).find("+0.0"), std::string::npos);
   EXPECT_NE(compareWithLetter(5.13 + 10 * 0.17, 0.12, 5.13, 0.12).find("disagrees"), std::string::npos);
   EXPECT_NE(compareWithLetter(5.13 + 3 * 0.17, 0.12, 5.13, 0.12).find("tension"), std::string::npos);
+  // A fit whose error exceeds its value says nothing, however close the value.
+  EXPECT_NE(compareWithLetter(5.2, 1e6, 5.13, 0.12).find("uninformative"), std::string::npos);
+  EXPECT_NE(compareWithLetter(std::nan(""), 0.1, 5.13, 0.12).find("not available"), std::string::npos);
 }
