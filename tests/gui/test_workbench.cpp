@@ -226,11 +226,18 @@ TEST_F(Workbench, ChangingThePressureLiveChangesTheFittedBeta) {
   const double b1 = beta();
   const auto gen = w->shownFrame()->status.generation;
   const double p1 = w->shownFrame()->status.pressure;
+  const auto step1 = w->shownFrame()->status.step;
   w->controlPanel()->pressureBox()->setValue(10 * p1);
-  // Same sample (no rebuild), new target, relaxed again (the run stays armed).
-  ASSERT_TRUE(
-      waitFrame([&](const LiveFrame& f) { return f.status.pressure == 10 * p1 && f.status.running; }, 30000));
-  runToEquilibrium();
+  // Same sample (no rebuild), new target, relaxed again: the run stays armed at rest and starts again.
+  ASSERT_TRUE(waitFrame(
+      [&](const LiveFrame& f) {
+        return f.status.pressure == 10 * p1 && f.status.step > step1 && !f.status.running &&
+               f.status.status == RunStatus::Converged;
+      },
+      180000))
+      << "last: p = " << w->shownFrame()->status.pressure << " step " << w->shownFrame()->status.step << " "
+      << runStatusName(w->shownFrame()->status.status) << (w->shownFrame()->status.running ? " running" : "");
+  waitFits();
   EXPECT_EQ(w->shownFrame()->status.generation, gen);
   EXPECT_NEAR(w->shownFrame()->status.meanStress, 10 * p1, 0.05 * 10 * p1);
   const double b2 = beta();

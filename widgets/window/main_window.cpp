@@ -28,6 +28,7 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -36,10 +37,12 @@
 #include <thread>
 
 #include "charts/chart_style.h"
+#include "charts/fit_curves.h"
 #include "charts/fit_table.h"
 #include "charts/histogram_chart.h"
 #include "charts/qtcharts_figure_renderer.h"
 #include "charts/sweep_chart.h"
+#include "elaston/stats/distributions.h"
 #include "elaston/view3d/display.h"
 #include "elaston/view3d/force_network_view.h"
 #include "elaston/view3d/render_png.h"
@@ -60,6 +63,7 @@ using charts::formatValueError;
 namespace {
 
 constexpr int kMaxRecent = 8;
+constexpr std::size_t kLargeSample = 4000;  // spheres above which the view shows the strong network only
 
 QString g(double v, int digits = 4) {
   return formatNumber(v, digits);
@@ -103,6 +107,8 @@ MainWindow::MainWindow(const WorkbenchOptions& options, QWidget* parent)
   scroll->setWidget(controls_);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setMinimumWidth(controls_->sizeHint().width() + 16);
   auto* dock = new QDockWidget(tr("Parameters"), this);
   dock->setObjectName("parametersDock");
   dock->setWidget(scroll);
@@ -183,16 +189,6 @@ QWidget* MainWindow::buildViewPanel() {
       tr("Colour of the spheres: one neutral colour, or the summed energy of their contacts "
          "(chains are always coloured by their energy)"));
   bar1->addWidget(coloring_);
-  bar1->addWidget(new QLabel(tr("Chains F >"), panel));
-  threshold_ = new QSlider(Qt::Horizontal, panel);
-  threshold_->setRange(0, 40);  // k in tenths
-  threshold_->setValue(0);
-  threshold_->setToolTip(tr("Draw only the contacts carrying more than k times the mean force"));
-  threshold_->setMinimumWidth(90);
-  bar1->addWidget(threshold_, 1);
-  thresholdLabel_ = new QLabel(panel);
-  thresholdLabel_->setMinimumWidth(52);
-  bar1->addWidget(thresholdLabel_);
   walls_ = new QCheckBox(tr("Walls"), panel);
   walls_->setChecked(true);
   spheres_ = new QCheckBox(tr("Spheres"), panel);
@@ -202,34 +198,66 @@ QWidget* MainWindow::buildViewPanel() {
   bar1->addWidget(walls_);
   bar1->addWidget(spheres_);
   bar1->addWidget(chains_);
+  bar1->addStretch(1);
   layout->addLayout(bar1);
 
   auto* bar2 = new QHBoxLayout;
   bar2->setSpacing(6);
-  bar2->addWidget(new QLabel(tr("Clip"), panel));
+  bar2->addWidget(new QLabel(tr("Chains F >"), panel));
+  threshold_ = new QSlider(Qt::Horizontal, panel);
+  threshold_->setRange(0, 40);  // k in tenths
+  threshold_->setValue(0);
+  threshold_->setToolTip(tr("Draw only the contacts carrying more than k times the mean force"));
+  threshold_->setMinimumWidth(60);
+  bar2->addWidget(threshold_, 1);
+  thresholdLabel_ = new QLabel(panel);
+  thresholdLabel_->setMinimumWidth(52);
+  bar2->addWidget(thresholdLabel_);
+  layout->addLayout(bar2);
+  auto* bar3 = new QHBoxLayout;
+  bar3->setSpacing(6);
+  bar3->addWidget(new QLabel(tr("Clip"), panel));
   clipAxis_ = new QComboBox(panel);
   clipAxis_->addItem(tr("none"), static_cast<int>(view3d::ClipAxis::None));
   clipAxis_->addItem(QStringLiteral("x"), static_cast<int>(view3d::ClipAxis::X));
   clipAxis_->addItem(QStringLiteral("y"), static_cast<int>(view3d::ClipAxis::Y));
   clipAxis_->addItem(QStringLiteral("z"), static_cast<int>(view3d::ClipAxis::Z));
   clipAxis_->setToolTip(tr("Clipping plane normal to this axis: only spheres below it are drawn"));
-  bar2->addWidget(clipAxis_);
+  bar3->addWidget(clipAxis_);
   clipFraction_ = new QSlider(Qt::Horizontal, panel);
   clipFraction_->setRange(0, 100);
   clipFraction_->setValue(50);
   clipFraction_->setEnabled(false);
+  clipFraction_->setMinimumWidth(60);
   clipFraction_->setToolTip(tr("Position of the clipping plane across the box"));
-  bar2->addWidget(clipFraction_, 1);
+  bar3->addWidget(clipFraction_, 1);
   auto* resetCam = new QToolButton(panel);
   resetCam->setText(tr("Reset camera"));
   resetCam->setToolTip(tr("Back to the default view of the whole box (R in the view)"));
-  bar2->addWidget(resetCam);
-  layout->addLayout(bar2);
+  bar3->addWidget(resetCam);
+  layout->addLayout(bar3);
 
   view_ = new view3d::ForceNetworkView(panel);
   view_->setMinimumSize(360, 300);
   view_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
   layout->addWidget(view_, 1);
+  viewTimer_ = new QTimer(this);
+  viewTimer_->setSingleShot(true);
+  connect(viewTimer_, &QTimer::timeout, this, [this] {
+    if (!viewPending_) return;
+    renderClock_.restart();
+    rendering_ = true;
+    viewClock_.restart();
+    view_->setSnapshot(std::move(viewPending_));
+    viewPending_.reset();
+  });
+  connect(view_, &QOpenGLWidget::frameSwapped, this, [this] {
+    if (!rendering_) return;
+    rendering_ = false;
+    const qint64 cost = renderClock_.elapsed();
+    viewInterval_ = std::clamp<qint64>(5 * cost, 200, 2000);
+  });
+  viewClock_.start();
 
   pickLabel_ = new QLabel(tr("Click a sphere or a force chain to read it."), panel);
   pickLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -312,12 +340,10 @@ QWidget* MainWindow::buildChartsPanel() {
   sweepProgress_ = new QProgressBar;
   sweepProgress_->setRange(0, 1);
   sweepProgress_->setValue(0);
-  sweepProgress_->setMaximumWidth(220);
   auto* runSweep = new QPushButton(tr("Run sweep..."));
   auto* cancelSweep = new QPushButton(tr("Cancel"));
   cancelSweep->setObjectName("cancelSweepButton");
-  row->addWidget(sweepLabel_, 1);
-  row->addWidget(sweepProgress_);
+  row->addWidget(sweepProgress_, 1);
   row->addWidget(runSweep);
   row->addWidget(cancelSweep);
   sl->addLayout(row);
@@ -570,10 +596,9 @@ SessionSetup MainWindow::currentSetup() const {
 void MainWindow::onFrame(std::shared_ptr<const LiveFrame> frame) {
   const bool newSample = !frame_ || frame->status.generation != frame_->status.generation;
   frame_ = frame;
-  view_->setSnapshot(frame->snapshot);
+  showInView(frame->snapshot, newSample);
   if (newSample) {
     generation_ = frame->status.generation;
-    view_->resetCamera();
     pickLabel_->setText(tr("Click a sphere or a force chain to read it."));
     if (!fits_ || fits_->generation != generation_) {
       energyChart_->clearCurves();
@@ -587,10 +612,14 @@ void MainWindow::onFrame(std::shared_ptr<const LiveFrame> frame) {
   }
   const LiveStatus& s = frame->status;
   statusState_->setText(statusText(s));
-  statusState_->setStyleSheet(s.status == RunStatus::BlewUp ? "color: #b00020; font-weight: bold;"
-                              : s.status == RunStatus::Converged && !s.running
-                                  ? "color: #007a3d; font-weight: bold;"
-                                  : "");
+  const QString color = s.status == RunStatus::BlewUp                    ? QStringLiteral("#b00020")
+                        : s.status == RunStatus::Converged && !s.running ? QStringLiteral("#007a3d")
+                                                                         : QString();
+  if (statusState_->property("stateColor").toString() != color) {
+    statusState_->setProperty("stateColor", color);
+    statusState_->setStyleSheet(color.isEmpty() ? QString()
+                                                : QStringLiteral("color: %1; font-weight: bold;").arg(color));
+  }
   statusStep_->setText(tr("step %1").arg(s.step));
   statusTime_->setText(QStringLiteral("t = %1").arg(g(s.time)));
   statusUnbalanced_->setText(tr("unbalanced %1").arg(g(s.unbalancedForce, 3)));
@@ -598,10 +627,38 @@ void MainWindow::onFrame(std::shared_ptr<const LiveFrame> frame) {
   statusRate_->setText(s.running ? tr("%1 steps/s").arg(std::lround(s.stepsPerSecond)) : tr("— steps/s"));
   statusProgress_->setValue(static_cast<int>(std::lround(1000 * s.progress)));
   if (!s.message.empty() && !s.running) statusBar()->showMessage(QString::fromStdString(s.message), 15000);
-  setWindowTitle(
-      tr("Elaston Workbench — %1 spheres, p = %2, Kn = %3").arg(s.spheres).arg(g(s.pressure)).arg(g(s.kn)));
+  const QString title =
+      tr("Elaston Workbench — %1 spheres, p = %2, Kn = %3").arg(s.spheres).arg(g(s.pressure)).arg(g(s.kn));
+  if (title != windowTitle()) setWindowTitle(title);
   updateActions();
   emit frameShown(frame);
+}
+
+void MainWindow::showInView(std::shared_ptr<const Snapshot> snapshot, bool newSample) {
+  if (newSample) {
+    // A large packing draws its strong network (F > <F>, Radjai's "strong" contacts) unless the user chose
+    // a threshold: every one of ~3 chains a sphere costs too much to render a few times a second.
+    const auto n = snapshot ? snapshot->positions.size() : 0;
+    if (n > kLargeSample && threshold_->value() == 0) {
+      threshold_->setValue(10);
+      statusBar()->showMessage(tr("%1 spheres: showing the strong force network (F > ⟨F⟩); move the chain "
+                                  "threshold to 0 to draw every contact")
+                                   .arg(n),
+                               10000);
+    }
+    viewPending_.reset();
+    viewTimer_->stop();
+    view_->setSnapshot(std::move(snapshot));
+    view_->resetCamera();
+    viewClock_.restart();
+    return;
+  }
+  // Paced: a new picture at most every viewInterval_, which follows the measured cost of a picture, so that
+  // drawing takes at most about a fifth of the GUI thread's time however large the sample.
+  viewPending_ = std::move(snapshot);
+  if (viewTimer_->isActive()) return;
+  const qint64 wait = std::max<qint64>(0, viewInterval_ - viewClock_.elapsed());
+  viewTimer_->start(static_cast<int>(wait));
 }
 
 void MainWindow::onFits(std::shared_ptr<const LiveFits> fits) {
@@ -654,16 +711,44 @@ void MainWindow::showFitsOnCharts() {
       energyChart_->clearCurves();
   }
   if (place(forceChart_, f.forceLinear, f.forceLog)) {
-    try {
-      forceChart_->setFitCurves(f.forceBeHist, f.forceMbHist, f.kn);
-    } catch (const std::exception&) {
-      forceChart_->clearCurves();
+    // The same maximum-likelihood laws as on the energy chart, as force laws: with F = Kn delta and
+    // E = F^2 / (2 Kn), P_F(F) = P_E(F^2 / (2 Kn)) F / Kn (stats::ForceLaw).
+    forceChart_->clearCurves();
+    if (f.ok && f.kn > 0) {
+      const auto& h =
+          forceChart_->axisMode() == AxisMode::LogLog && f.forceLog ? *f.forceLog : *f.forceLinear;
+      const charts::CurveRange range = charts::curveRange(h);
+      const auto& be = f.energyModels.boseEinstein;
+      const auto& mb = f.energyModels.maxwellBoltzmann;
+      try {
+        if (be.ok && be.beta > 0 && std::isfinite(be.beta) && !std::isnan(be.mu)) {
+          charts::Curve c;
+          if (std::isinf(be.mu)) {
+            const stats::MaxwellBoltzmannForce law(stats::MaxwellBoltzmannEnergy(be.beta), f.kn);
+            c = charts::sampleCurve([&](double x) { return law.pdf(x); }, range);
+          } else {
+            const stats::BoseEinsteinForce law(stats::BoseEinsteinEnergy(be.beta, std::min(be.mu, 0.0)),
+                                               f.kn);
+            c = charts::sampleCurve([&](double x) { return law.pdf(x); }, range);
+          }
+          forceChart_->setCurve(charts::HistogramChart::kBoseEinsteinCurve, std::move(c.x), std::move(c.y));
+        }
+        if (mb.ok && mb.beta > 0 && std::isfinite(mb.beta)) {
+          const stats::MaxwellBoltzmannForce law(stats::MaxwellBoltzmannEnergy(mb.beta), f.kn);
+          charts::Curve c = charts::sampleCurve([&](double x) { return law.pdf(x); }, range);
+          forceChart_->setCurve(charts::HistogramChart::kMaxwellBoltzmannCurve, std::move(c.x),
+                                std::move(c.y));
+        }
+      } catch (const std::exception&) {
+        forceChart_->clearCurves();
+      }
     }
   }
 }
 
 void MainWindow::onPicked(const view3d::PickResult& hit) {
   using K = view3d::PickResult::Kind;
+  const std::shared_ptr<const Snapshot> shown = view_->snapshot();  // what was clicked on (may lag frame_)
   if (hit.kind == K::Chain) {
     const Elaston& c = hit.contact;
     auto who = [](std::int64_t id) {
@@ -683,8 +768,8 @@ void MainWindow::onPicked(const view3d::PickResult& hit) {
   } else if (hit.kind == K::Sphere) {
     int contacts = 0;
     double fmax = 0, fsum = 0, dmax = 0;
-    if (frame_ && frame_->snapshot) {
-      for (const Elaston& c : frame_->snapshot->elastons) {
+    if (shown) {
+      for (const Elaston& c : shown->elastons) {
         if (c.a != hit.sphereId && c.b != hit.sphereId) continue;
         ++contacts;
         fmax = std::max(fmax, c.normalForce);

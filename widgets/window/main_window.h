@@ -3,6 +3,7 @@
 // (open/save samples, exports, sweeps), settings and shortcuts. GUI thread only.
 #pragma once
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QString>
 #include <memory>
@@ -20,6 +21,7 @@ class QSettings;
 class QSlider;
 class QSplitter;
 class QTabWidget;
+class QTimer;
 
 namespace elaston::charts {
 class HistogramChart;
@@ -133,6 +135,7 @@ class MainWindow : public QMainWindow {
   void rebuildRecentMenu();
 
   void onFrame(std::shared_ptr<const LiveFrame> frame);
+  void showInView(std::shared_ptr<const Snapshot> snapshot, bool newSample);
   void onFits(std::shared_ptr<const LiveFits> fits);
   void showFitsOnCharts();
   void onState(std::shared_ptr<const SavedState> state);
@@ -180,6 +183,11 @@ class MainWindow : public QMainWindow {
   QLabel* thresholdLabel_ = nullptr;
   QCheckBox *walls_ = nullptr, *spheres_ = nullptr, *chains_ = nullptr;
   QLabel* pickLabel_ = nullptr;
+  QTimer* viewTimer_ = nullptr;
+  std::shared_ptr<const Snapshot> viewPending_;
+  QElapsedTimer viewClock_, renderClock_;
+  qint64 viewInterval_ = 200;  ///< ms between pictures, from the measured cost of one
+  bool rendering_ = false;
 
   // Sweep tab
   QProgressBar* sweepProgress_ = nullptr;

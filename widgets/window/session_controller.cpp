@@ -41,7 +41,7 @@ const char* statusToken(RunStatus s) {
 // Worker threads yield to the GUI thread: on a 2-core machine the event loop stays responsive while the
 // simulation and the fits use what is left. (Linux: the nice value is per thread.)
 void lowerThreadPriority() {
-  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 5);
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
 }
 
 }  // namespace
