@@ -106,7 +106,7 @@ std::vector<SpeedRow> runSpeedStudy(const Experiment& base, const SpeedStudyOpti
   for (std::size_t i = 0; i < variants.size(); ++i) {
     SpeedRow row;
     row.variant = variants[i];
-    std::vector<double> en, fo;
+    std::vector<double> en, fo, latticeBeta;
     double phi = 0, z = 0, steps = 0;
     for (std::size_t j = 0; j < jobs.size(); ++j) {
       if (jobs[j].variant != i) continue;
@@ -116,6 +116,18 @@ std::vector<SpeedRow> runSpeedStudy(const Experiment& base, const SpeedStudyOpti
       steps += static_cast<double>(r.steps);
       if (!r.converged) continue;
       ++row.converged;
+      {
+        std::vector<double> mine;
+        for (double E : r.energies)
+          if (E > 0) mine.push_back(E);
+        if (mine.size() >= stats::kMinMlSamples) {
+          stats::MlOptions lo;
+          lo.computeKs = false;
+          lo.computeLimits = false;
+          const auto fit = stats::fitBoseEinsteinMl(mine, lo);
+          if (fit.ok) latticeBeta.push_back(fit.beta);
+        }
+      }
       phi += r.packingFraction;
       z += r.coordination;
       for (std::size_t c = 0; c < r.energies.size(); ++c)
@@ -126,6 +138,15 @@ std::vector<SpeedRow> runSpeedStudy(const Experiment& base, const SpeedStudyOpti
     const double nan = std::nan("");
     row.beta = row.betaError = row.mu = row.muError = row.meanEnergy = nan;
     row.stdOverMeanForce = row.packingFraction = row.coordination = nan;
+    row.betaLatticeSem = nan;
+    if (latticeBeta.size() >= 2) {
+      double mb = 0, v = 0;
+      for (double b : latticeBeta) mb += b;
+      mb /= static_cast<double>(latticeBeta.size());
+      for (double b : latticeBeta) v += (b - mb) * (b - mb);
+      v /= static_cast<double>(latticeBeta.size() - 1);
+      row.betaLatticeSem = std::sqrt(v / static_cast<double>(latticeBeta.size()));
+    }
     if (row.converged > 0) {
       row.packingFraction = phi / static_cast<double>(row.converged);
       row.coordination = z / static_cast<double>(row.converged);
@@ -152,6 +173,8 @@ std::vector<SpeedRow> runSpeedStudy(const Experiment& base, const SpeedStudyOpti
     r.dBeta = (r.beta - ref.beta) / ref.beta;
     r.dMeanEnergy = (r.meanEnergy - ref.meanEnergy) / ref.meanEnergy;
     r.dBetaSigma = (r.beta - ref.beta) / ref.betaError;
+    r.dBetaLattice = (r.beta - ref.beta) /
+                     std::sqrt(ref.betaLatticeSem * ref.betaLatticeSem + r.betaLatticeSem * r.betaLatticeSem);
   }
   return rows;
 }
@@ -160,9 +183,11 @@ std::string speedErrorCsv(const std::vector<SpeedRow>& rows, double pressure) {
   std::string s =
       "# speed against error at p = " + exact(pressure) +
       "; d_* relative to the reference row; d_beta_sigma in units of the reference's standard error "
-      "(the statistical scale)\n"
+      "(pooled contacts), d_beta_lattice in units of the spread between lattices (sem of per-lattice fits of "
+      "both rows: the scale that counts, since one lattice relaxed along two paths ends in two packings)\n"
       "variant,change,samples,converged,contacts,steps_per_sample,wall_seconds,beta,beta_err,mu,mu_err,"
-      "mu_at_boundary,mean_energy,d_beta,d_beta_sigma,d_mean_energy,std_over_mean_force,packing_fraction,"
+      "mu_at_boundary,mean_energy,d_beta,d_beta_sigma,beta_lattice_sem,d_beta_lattice,d_mean_energy,std_over_"
+      "mean_force,packing_fraction,"
       "coordination\n";
   for (const auto& r : rows)
     s += csvCell(r.variant.name) + "," + csvCell(r.variant.change) + "," + std::to_string(r.samples) + "," +

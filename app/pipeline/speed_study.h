@@ -29,7 +29,11 @@ struct SpeedRow {
   bool muAtBoundary = false;
   double dBeta = 0, dMeanEnergy = 0;  ///< relative to the reference
   double dBetaSigma = 0;              ///< dBeta in units of the reference's standard error
-  double stdOverMeanForce = 0;        ///< std(F)/<F> of the pooled forces
+  /// Standard error of beta from the spread between lattices (each lattice fitted alone): the honest
+  /// scale, since the same lattice relaxed along another path ends in another packing.
+  double betaLatticeSem = 0;
+  double dBetaLattice = 0;      ///< (beta - beta_ref) / sqrt(sem_ref^2 + sem^2) with the lattice spreads
+  double stdOverMeanForce = 0;  ///< std(F)/<F> of the pooled forces
   double packingFraction = 0, coordination = 0;
 };
 

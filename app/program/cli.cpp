@@ -542,18 +542,21 @@ int speedCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
   out << "speed against error at p = " << brief(so.pressure) << " (" << so.samples
       << " lattices per variant):\n";
   char line[256];
-  std::snprintf(line, sizeof line, "%-50s %9s %9s %10s %10s %8s %10s  %s\n", "variant", "steps", "seconds",
-                "beta", "d_beta", "sigma", "d<E>", "status");
+  std::snprintf(line, sizeof line, "%-50s %9s %9s %10s %10s %8s %9s %10s  %s\n", "variant", "steps",
+                "seconds", "beta", "d_beta", "(stat)", "(lattice)", "d<E>", "status");
   out << line;
   for (auto& r : rows) {
     const std::string status = r.converged == r.samples ? "ok"
                                                         : std::to_string(r.samples - r.converged) + " of " +
                                                               std::to_string(r.samples) + " not converged";
-    std::snprintf(line, sizeof line, "%-50s %9.0f %9.3g %10.5g %+10.2e %+8.2f %+10.2e  %s\n",
+    std::snprintf(line, sizeof line, "%-50s %9.0f %9.3g %10.5g %+10.2e %+8.2f %+9.2f %+10.2e  %s\n",
                   r.variant.name.c_str(), r.steps, r.wallSeconds, r.beta, r.dBeta, r.dBetaSigma,
-                  r.dMeanEnergy, status.c_str());
+                  r.dBetaLattice, r.dMeanEnergy, status.c_str());
     out << line;
   }
+  out << "(stat): d_beta in standard errors of the reference's pooled fit; (lattice): in standard errors of "
+         "the "
+         "spread between lattices, the scale that counts\n";
   out << "wrote " << outDir << "/speed_error.csv\n";
   if (fileExists(outDir + "/experiment.json"))
     out << "DIR holds a study: run the same `elaston run` on it again to put this table into report.html "
