@@ -14,7 +14,8 @@
 //   snapshot the setSnapshot cost alone (ms), and a pick (ms).
 // Options: --smoke (tiny scene, few frames: CTest checks that it runs), --frames N, --only TEXT (the
 // scenes whose name contains TEXT), --figures DIR
-// (relaxes the letter's L = 10 sample with the engine and writes the headless figures there).
+// (relaxes the letter's L = 10 sample with the engine and writes the headless figures there, and the
+// benchmarked views as PNGs).
 #include <sys/resource.h>
 
 #include <QApplication>
@@ -231,6 +232,12 @@ int main(int argc, char** argv) {
       std::printf("%-24s %9zu %9lld %11.1f %9.0f %11.1f %9.0f %12.1f %10.0f %9.2f\n", s.name,
                   snap->positions.size(), static_cast<long long>(view.drawnChainCount()), f.rotateFps,
                   f.rotateCpuMs, f.updateFps, f.updateCpuMs, f.snapshotMs, f.firstFrameMs, f.pickMs);
+      if (!figures.empty()) {
+        const std::string png = figures + "/bench_" + std::to_string(snap->positions.size()) +
+                                (s.chains ? "_chains" : "") + (s.threshold > 0 ? "_strong" : "") + ".png";
+        view.saveImage(QString::fromStdString(png), 1280, 800);
+        std::printf("figures: wrote %s (the view as benchmarked)\n", png.c_str());
+      }
       if (view.drawnSphereCount() != static_cast<std::int64_t>(snap->positions.size())) {
         std::fprintf(stderr, "bench_view3d: drew %lld of %zu spheres\n",
                      static_cast<long long>(view.drawnSphereCount()), snap->positions.size());

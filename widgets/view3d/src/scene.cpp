@@ -102,6 +102,97 @@ void fillLookupTable(vtkLookupTable* lut) {
 
 }  // namespace
 
+// A polydata of fixed-size slots, one chain a slot: ribbons (4 points, 2 triangles) or hairlines (2
+// points, 1 line). The cells depend only on the capacity (slots beyond the count are degenerate at
+// one point), so when only positions and colours change VTK re-uploads the vertex buffer and keeps
+// its index buffer. Positions and colours live in our buffers, handed to VTK without copies.
+struct ChainLayer {
+  int pointsPerSlot = 4;  // 4: ribbon, 2: line
+  std::size_t capacity = 0, count = 0;
+  std::vector<float> pos;
+  std::vector<unsigned char> rgba;
+  Ptr<vtkFloatArray> posArr = Ptr<vtkFloatArray>::New();
+  Ptr<vtkUnsignedCharArray> rgbaArr = Ptr<vtkUnsignedCharArray>::New();
+  Ptr<vtkPoints> points = Ptr<vtkPoints>::New();
+  Ptr<vtkCellArray> cells = Ptr<vtkCellArray>::New();
+  Ptr<vtkPolyData> poly = Ptr<vtkPolyData>::New();
+  Ptr<vtkPolyDataMapper> mapper = Ptr<vtkPolyDataMapper>::New();
+  Ptr<vtkActor> actor = Ptr<vtkActor>::New();
+
+  explicit ChainLayer(int perSlot) : pointsPerSlot(perSlot) {
+    posArr->SetNumberOfComponents(3);
+    rgbaArr->SetNumberOfComponents(4);
+    rgbaArr->SetName("colors");
+    pos.reserve(3);
+    rgba.reserve(4);
+    points->SetData(posArr);
+    poly->SetPoints(points);
+    if (perSlot == 4)
+      poly->SetPolys(cells);
+    else
+      poly->SetLines(cells);
+    poly->GetPointData()->SetScalars(rgbaArr);
+    mapper->SetInputData(poly);
+    mapper->SetColorModeToDirectScalars();
+    mapper->SetScalarModeToUsePointData();
+    mapper->ScalarVisibilityOn();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetLighting(false);
+    actor->ForceOpaqueOn();  // the ribbons' alpha is no opacity (see kRibbonShade); lines have 255
+  }
+
+  // Room for n slots: grows by a quarter beyond the need, shrinks when less than a quarter is used.
+  void reserve(std::size_t n) {
+    if (n <= capacity && !(capacity > 1024 && n < capacity / 4)) return;
+    capacity = n + n / 4 + 16;
+    const auto per = static_cast<std::size_t>(pointsPerSlot);
+    const std::size_t cellsPerSlot = per == 4 ? 2 : 1, idsPerCell = per == 4 ? 3 : 2;
+    // 32-bit indices: half the memory of vtkIdType, and 4 points a slot stays far below 2^31.
+    auto offsets = Ptr<vtkTypeInt32Array>::New();
+    auto conn = Ptr<vtkTypeInt32Array>::New();
+    offsets->SetNumberOfValues(static_cast<vtkIdType>(cellsPerSlot * capacity + 1));
+    conn->SetNumberOfValues(static_cast<vtkIdType>(cellsPerSlot * idsPerCell * capacity));
+    std::int32_t* off = offsets->GetPointer(0);
+    std::int32_t* cn = conn->GetPointer(0);
+    // Ribbon points: 0 1 across the first end, 2 3 across the second; line points: 0 1.
+    constexpr std::array<int, 6> kRibbon{0, 1, 3, 0, 3, 2};
+    for (std::size_t c = 0; c < capacity; ++c) {
+      const auto base = static_cast<std::int32_t>(per * c);
+      if (per == 4) {
+        for (int k : kRibbon) *cn++ = base + k;
+      } else {
+        *cn++ = base;
+        *cn++ = base + 1;
+      }
+    }
+    for (std::size_t t = 0; t <= cellsPerSlot * capacity; ++t)
+      off[t] = static_cast<std::int32_t>(idsPerCell * t);
+    cells->SetData(offsets, conn);
+    cells->Modified();
+    pos.resize(3 * per * capacity);
+    rgba.resize(4 * per * capacity);
+  }
+
+  // Fills the unused slots with degenerate cells at `park` and hands the buffers to VTK.
+  void finish(const Vec3& park) {
+    const auto per = static_cast<std::size_t>(pointsPerSlot);
+    for (std::size_t v = per * count; v < per * capacity; ++v) {
+      pos[3 * v] = static_cast<float>(park.x);
+      pos[3 * v + 1] = static_cast<float>(park.y);
+      pos[3 * v + 2] = static_cast<float>(park.z);
+    }
+    std::fill(rgba.begin() + static_cast<std::ptrdiff_t>(4 * per * count), rgba.end(),
+              static_cast<unsigned char>(0));
+    posArr->SetArray(pos.data(), static_cast<vtkIdType>(pos.size()), 1);
+    rgbaArr->SetArray(rgba.data(), static_cast<vtkIdType>(rgba.size()), 1);
+    posArr->Modified();
+    rgbaArr->Modified();
+    points->Modified();
+    poly->Modified();
+    actor->SetVisibility(count > 0);
+  }
+};
+
 struct Scene::Impl {
   ViewOptions options;
   std::shared_ptr<const Snapshot> snapshot;
@@ -121,20 +212,14 @@ struct Scene::Impl {
   Ptr<vtkPointGaussianMapper> sphereMapper = Ptr<vtkPointGaussianMapper>::New();
   Ptr<vtkActor> sphereActor = Ptr<vtkActor>::New();
 
-  // Chains: one camera-facing ribbon per contact (4 points, 2 triangles, unlit; see placeChains).
-  std::vector<float> chainPos;
-  std::vector<unsigned char> chainRgb;
-  std::size_t chainCapacity = 0;
+  // Chains: camera-facing shaded ribbons, and one-pixel lines for those thinner than 1.5 pixels at the
+  // current view (see placeChains).
   std::size_t chainCount = 0;
+  std::vector<Rgb8> chainColor;            // per drawn chain
+  std::vector<unsigned char> thinScratch;  // per drawn chain: a hairline at this view
+  ChainLayer ribbons{4}, hairlines{2};
   std::array<double, 13> placedFor{};
   int barFontSize = 0;
-  Ptr<vtkFloatArray> chainPosArr = Ptr<vtkFloatArray>::New();
-  Ptr<vtkUnsignedCharArray> chainRgbArr = Ptr<vtkUnsignedCharArray>::New();
-  Ptr<vtkPoints> chainPoints = Ptr<vtkPoints>::New();
-  Ptr<vtkCellArray> chainCells = Ptr<vtkCellArray>::New();
-  Ptr<vtkPolyData> chainPoly = Ptr<vtkPolyData>::New();
-  Ptr<vtkPolyDataMapper> chainMapper = Ptr<vtkPolyDataMapper>::New();
-  Ptr<vtkActor> chainActor = Ptr<vtkActor>::New();
 
   Ptr<vtkCubeSource> wallSource = Ptr<vtkCubeSource>::New();
   Ptr<vtkPolyDataMapper> wallMapper = Ptr<vtkPolyDataMapper>::New();
@@ -200,30 +285,13 @@ Scene::Impl::Impl() {
   sphereMapper->ScalarVisibilityOn();
   sphereActor->SetMapper(sphereMapper);
 
-  chainPosArr->SetNumberOfComponents(3);
-  chainRgbArr->SetNumberOfComponents(4);
-  chainRgbArr->SetName("colors");
-  chainPos.reserve(3);
-  chainRgb.reserve(3);
-
-  chainPoints->SetData(chainPosArr);
-  chainPoly->SetPoints(chainPoints);
-  chainPoly->SetPolys(chainCells);
-  chainPoly->GetPointData()->SetScalars(chainRgbArr);
-  chainMapper->SetInputData(chainPoly);
-  chainMapper->SetColorModeToDirectScalars();
-  chainMapper->SetScalarModeToUsePointData();
-  chainMapper->ScalarVisibilityOn();
-  chainActor->SetMapper(chainMapper);
-  chainActor->GetProperty()->SetLighting(false);
-  // Shaded like a lit cylinder: the alpha of the vertex colour carries the position across the ribbon
-  // (0 on one edge, 1 on the other), and the fragment code darkens towards the edges. An arithmetic
-  // shade, not a texture: a texture lookup per fragment cost 20% of a frame on llvmpipe. The actor is
-  // forced opaque (the alpha is no opacity) and the fragment opacity set back to 1.
-  chainActor->ForceOpaqueOn();
-  chainActor->GetShaderProperty()->AddFragmentShaderReplacement("//VTK::Color::Impl", true, kRibbonShade,
-                                                                false);
-  chainActor->GetProperty()->BackfaceCullingOff();
+  // Ribbons shaded like a lit cylinder: the alpha of the vertex colour carries the position across the
+  // ribbon (0 on one edge, 1 on the other), and the fragment code darkens towards the edges. An
+  // arithmetic shade, not a texture: a texture lookup per fragment cost 20% of a frame on llvmpipe.
+  ribbons.actor->GetShaderProperty()->AddFragmentShaderReplacement("//VTK::Color::Impl", true, kRibbonShade,
+                                                                   false);
+  ribbons.actor->GetProperty()->BackfaceCullingOff();
+  hairlines.actor->GetProperty()->SetLineWidth(1);
 
   wallMapper->SetInputConnection(wallSource->GetOutputPort());
   wallMapper->ScalarVisibilityOff();
@@ -263,7 +331,8 @@ Scene::Impl::Impl() {
 
   renderer->AddActor(wallActor);
   renderer->AddActor(edgeActor);
-  renderer->AddActor(chainActor);
+  renderer->AddActor(ribbons.actor);
+  renderer->AddActor(hairlines.actor);
   renderer->AddActor(sphereActor);
   renderer->AddViewProp(scalarBar);
   startObserver = renderer->AddObserver(vtkCommand::StartEvent, this, &Impl::onRenderStart);
@@ -319,59 +388,24 @@ void Scene::Impl::fillSpheres() {
 void Scene::Impl::fillChains() {
   const std::size_t n = (snapshot && options.showChains) ? net.chains.size() : 0;
   chainCount = n;
-  // Capacity: grow by a quarter beyond what is needed, shrink when less than a quarter is used.
-  if (n > chainCapacity || (chainCapacity > 1024 && n < chainCapacity / 4)) {
-    chainCapacity = n + n / 4 + 16;
-    // 32-bit indices (half the memory of vtkIdType; 4 points a chain stays far below 2^31).
-    auto offsets = Ptr<vtkTypeInt32Array>::New();
-    auto conn = Ptr<vtkTypeInt32Array>::New();
-    offsets->SetNumberOfValues(static_cast<vtkIdType>(2 * chainCapacity + 1));
-    conn->SetNumberOfValues(static_cast<vtkIdType>(6 * chainCapacity));
-    std::int32_t* off = offsets->GetPointer(0);
-    std::int32_t* cn = conn->GetPointer(0);
-    // Points of a chain: 0 1 across its first end, 2 3 across the second.
-    constexpr std::array<int, 6> kTris{0, 1, 3, 0, 3, 2};
-    for (std::size_t c = 0; c < chainCapacity; ++c) {
-      const auto base = static_cast<std::int32_t>(4 * c);
-      for (int k : kTris) *cn++ = base + k;
-    }
-    for (std::size_t t = 0; t <= 2 * chainCapacity; ++t) off[t] = static_cast<std::int32_t>(3 * t);
-    chainCells->SetData(offsets, conn);
-    chainCells->Modified();
-  }
-  const std::size_t points = 4 * chainCapacity;
-  chainRgb.resize(4 * points);
-  unsigned char* rgb = chainRgb.data();
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto& c = net.chains[k];
-    const Rgb8 col =
-        mapColor(snapshot->elastons[static_cast<std::size_t>(c.elaston)].energy, net.chainColorMax);
-    for (int v = 0; v < 4; ++v) {  // points 0 and 2 on one edge (alpha 0), 1 and 3 on the other (255)
-      *rgb++ = col.r;
-      *rgb++ = col.g;
-      *rgb++ = col.b;
-      *rgb++ = (v % 2) ? 255 : 0;
-    }
-  }
-  std::fill(rgb, chainRgb.data() + chainRgb.size(), static_cast<unsigned char>(0));
-  chainRgbArr->SetArray(chainRgb.data(), static_cast<vtkIdType>(4 * points), 1);
-  chainRgbArr->Modified();
-  chainActor->SetVisibility(n > 0);
+  chainColor.resize(n);
+  for (std::size_t k = 0; k < n; ++k)
+    chainColor[k] = mapColor(snapshot->elastons[static_cast<std::size_t>(net.chains[k].elaston)].energy,
+                             net.chainColorMax);
   placeChains();
 }
 
 // The ribbons face the camera: each is widened across its axis and the line of sight, so a chain has
-// its full width from every direction with two triangles (on llvmpipe the cost of a frame grows with
-// the number of thin triangles more than with their area: a second pair of triangles per chain for
-// shading cost 40% more a frame; the shade comes from the fragment code instead). They are
-// placed again whenever the camera or the viewport changes (a renderer StartEvent), a pass over the
-// chains and a vertex buffer upload; the triangle list stays (chains beyond the count are
-// degenerate), so the index buffer is not rebuilt. A ribbon is at least one pixel wide: weak chains
-// stay visible as hairlines.
+// its full width from every direction with two triangles. On llvmpipe a frame costs more with the
+// number of thin primitives than with their area (a second pair of triangles per chain for shading
+// cost 40% more a frame); chains thinner than 1.5 pixels at the current view are drawn as one-pixel
+// lines instead, a third cheaper than a ribbon of the same width and as visible (measured: 1e5
+// spheres, 4.7e5 chains, 480 -> 315 ms of CPU a frame with all chains as lines). The chains are placed
+// again whenever the camera or the viewport changes (a renderer StartEvent): a pass over the chains
+// and a vertex buffer upload, no index buffer rebuild (ChainLayer). Every chain is at least a
+// hairline: weak chains stay visible.
 void Scene::Impl::placeChains() {
   const std::size_t n = chainCount;
-  const std::size_t points = 4 * chainCapacity;
-  chainPos.resize(3 * points);
   vtkCamera* cam = renderer->GetActiveCamera();
   const double* cp = cam->GetPosition();
   const double* fp = cam->GetFocalPoint();
@@ -385,23 +419,49 @@ void Scene::Impl::placeChains() {
   const double pxSlope =
       heightPx > 0 ? 2.0 * std::tan(0.5 * cam->GetViewAngle() * M_PI / 180.0) / heightPx : 0.0;
   const double pxParallel = heightPx > 0 ? 2.0 * cam->GetParallelScale() / heightPx : 0.0;
-
-  float* p = chainPos.data();
-  auto put = [&p](const Vec3& v) {
-    *p++ = static_cast<float>(v.x);
-    *p++ = static_cast<float>(v.y);
-    *p++ = static_cast<float>(v.z);
+  auto pixel = [&](const Vec3& at) {
+    return parallel ? pxParallel : pxSlope * std::abs(dot(at - eye, look));
   };
+
+  // Which chains are hairlines at this view (before the viewport has a size: none).
+  std::size_t nLines = 0;
+  thinScratch.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& c = net.chains[k];
+    const double px = pixel((c.p0 + c.p1) * 0.5);
+    thinScratch[k] = px > 0 && c.width < 1.5 * px;
+    nLines += thinScratch[k];
+  }
+  ribbons.reserve(n - nLines);
+  hairlines.reserve(nLines);
+  ribbons.count = hairlines.count = 0;
+
   for (std::size_t k = 0; k < n; ++k) {
     const auto& c = net.chains[k];
     // From sphere surface to sphere surface: the part inside a sphere is hidden by it anyway (and the
-    // impostors' flat depth would let it show through), and shorter ribbons are cheaper to fill.
+    // impostors' flat depth would let it show through), and shorter chains are cheaper to fill.
     const Vec3 axis = c.p1 - c.p0;
     const double axisLen = norm(axis);
     Vec3 q0 = c.p0, q1 = c.p1;
     if (axisLen > c.r0 + c.r1) {
       q0 += axis * (c.r0 / axisLen);
       q1 -= axis * (c.r1 / axisLen);
+    }
+    const Rgb8 col = chainColor[k];
+    if (thinScratch[k]) {
+      float* p = hairlines.pos.data() + 6 * hairlines.count;
+      unsigned char* q = hairlines.rgba.data() + 8 * hairlines.count;
+      for (const Vec3& v : {q0, q1}) {
+        *p++ = static_cast<float>(v.x);
+        *p++ = static_cast<float>(v.y);
+        *p++ = static_cast<float>(v.z);
+        *q++ = col.r;
+        *q++ = col.g;
+        *q++ = col.b;
+        *q++ = 255;
+      }
+      ++hairlines.count;
+      continue;
     }
     const Vec3 mid = (q0 + q1) * 0.5;
     const Vec3 sight = parallel ? look : mid - eye;
@@ -412,21 +472,25 @@ void Scene::Impl::placeChains() {
       perpendiculars(sight * (1.0 / std::max(norm(sight), 1e-300)), side, e2);
       len = 1;
     }
-    const double px = parallel ? pxParallel : pxSlope * std::abs(dot(mid - eye, look));
-    const double h = std::max(0.5 * c.width, 0.75 * px);
-    side *= h / len;
-    put(q0 - side);
-    put(q0 + side);
-    put(q1 - side);
-    put(q1 + side);
+    side *= 0.5 * c.width / len;
+    float* p = ribbons.pos.data() + 12 * ribbons.count;
+    unsigned char* q = ribbons.rgba.data() + 16 * ribbons.count;
+    int v = 0;
+    for (const Vec3& w : {q0 - side, q0 + side, q1 - side, q1 + side}) {
+      *p++ = static_cast<float>(w.x);
+      *p++ = static_cast<float>(w.y);
+      *p++ = static_cast<float>(w.z);
+      *q++ = col.r;
+      *q++ = col.g;
+      *q++ = col.b;
+      *q++ = (v++ % 2) ? 255 : 0;  // across the ribbon, for the shading
+    }
+    ++ribbons.count;
   }
-  // Unused capacity: degenerate triangles at the box centre (inside every bound the camera uses).
+  // Unused slots: degenerate at the box centre (inside every bound the camera uses).
   const Vec3 centre = (net.box.lo + net.box.hi) * 0.5;
-  for (std::size_t v = 4 * n; v < points; ++v) put(centre);
-  chainPosArr->SetArray(chainPos.data(), static_cast<vtkIdType>(3 * points), 1);
-  chainPosArr->Modified();
-  chainPoints->Modified();
-  chainPoly->Modified();
+  ribbons.finish(centre);
+  hairlines.finish(centre);
   placedFor = viewSignature();
 }
 
@@ -447,7 +511,7 @@ std::array<double, 13> Scene::Impl::viewSignature() const {
           static_cast<double>(size[0]),
           static_cast<double>(size[1]),
           static_cast<double>(chainCount),
-          static_cast<double>(chainCapacity)};
+          0.0};
 }
 
 void Scene::Impl::onRenderStart(vtkObject*, unsigned long, void*) {
