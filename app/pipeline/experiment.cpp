@@ -476,6 +476,10 @@ Experiment preset(const std::string& name) {
     e.config.material.gn = 16;
     e.config.material.density = 1;
     e.config.material.mu = 0;
+    // From the speed-against-error study (docs/performance.md, "Speed against error"): with FIRE, the
+    // engine's dtFactor 0.15 ends 6% (1.5 lattice standard errors) below the converged reference beta at
+    // p = 10, while 0.1 stays within 0.6 of them at p = 10 and p = 52 for about the same steps.
+    e.config.integration.dtFactor = 0.1;
     e.sweep.pressureFrom = 1;
     e.sweep.pressureTo = 100;
     e.sweep.pressureCount = 8;

@@ -26,7 +26,7 @@ std::vector<SpeedVariant> speedVariants(const Experiment& base) {
     v.push_back(r);
   }
   v.push_back(SpeedVariant{"defaults (" + method + ")", "none", base, false});
-  for (double f : {0.05, 0.1, 0.25, 0.35, 0.5}) {
+  for (double f : {0.05, 0.1, 0.15, 0.2, 0.25}) {
     if (f == base.config.integration.dtFactor) continue;
     SpeedVariant s{method + " dtFactor " + brief(f), "integration.dtFactor=" + brief(f), base, false};
     s.experiment.config.integration.dtFactor = f;

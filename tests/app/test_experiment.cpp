@@ -28,6 +28,8 @@ TEST(Experiment, PaperPresetIsTheLettersSetUp) {
   EXPECT_EQ(e.config.material.gn, 16);
   EXPECT_EQ(e.config.material.density, 1);
   EXPECT_EQ(e.config.material.mu, 0);
+  EXPECT_EQ(e.config.integration.dtFactor, 0.1);  // chosen by the speed-against-error study
+  EXPECT_EQ(e.config.relaxation.method, Relaxation::Fire);
   EXPECT_EQ(e.sweep.samples, 8);
   const auto p = e.pressures();
   ASSERT_EQ(p.size(), 8u);
