@@ -1,7 +1,7 @@
 # The workbench window (widgets/window), labelled "gui;render". It shows the VTK view, so it needs an X
 # server: main() re-executes under xvfb-run when there is no DISPLAY (scripts/test.sh also runs ctest
 # under xvfb-run then). Listing the tests (gtest_discover_tests, at build time) touches no display.
-# Under ThreadSanitizer, run with TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp (see there).
+# Under ThreadSanitizer the tests run with TSAN_OPTIONS from tsan.supp's header (set below; see there why).
 if(NOT TARGET elaston_window)
   return()
 endif()
@@ -12,7 +12,8 @@ target_include_directories(test_workbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_workbench PRIVATE
   ELASTON_GUI_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baseline"
   ELASTON_GUI_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/images")
-set(tsan_env "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp halt_on_error=1 second_deadlock_stack=1")
-gtest_discover_tests(test_workbench
-  PROPERTIES LABELS "gui;render" TIMEOUT 600 ENVIRONMENT "${tsan_env}"
-  DISCOVERY_TIMEOUT 60)
+set(tsan_env "TSAN_OPTIONS=ignore_noninstrumented_modules=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp:halt_on_error=1:second_deadlock_stack=1")
+# One CTest test for the whole suite: gtest_discover_tests flattens the list "gui;render" into separate words
+# of set_tests_properties, which shifts every property after LABELS (ENVIRONMENT and TIMEOUT were lost).
+add_test(NAME gui.workbench COMMAND test_workbench)
+set_tests_properties(gui.workbench PROPERTIES LABELS "gui;render" TIMEOUT 2400 ENVIRONMENT "${tsan_env}")

@@ -14,6 +14,7 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
@@ -312,6 +313,10 @@ QWidget* MainWindow::buildChartsPanel() {
       new QGroupBox(tr("Energy laws: unbinned maximum likelihood on E (R² of the letter's histogram fit)"));
   auto* el = new QVBoxLayout(eg);
   energyTable_ = new charts::FitTable;
+  // Parameters in full (with errors and bound remarks); the table scrolls sideways when narrow.
+  energyTable_->horizontalHeader()->setSectionResizeMode(charts::FitTable::Parameters,
+                                                         QHeaderView::ResizeToContents);
+  energyTable_->setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
   fitSummary_ = new QLabel;
   fitSummary_->setWordWrap(true);
   fitSummary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -320,6 +325,9 @@ QWidget* MainWindow::buildChartsPanel() {
   auto* fg = new QGroupBox(tr("Force laws: maximum likelihood on f = F / ⟨F⟩"));
   auto* fgl = new QVBoxLayout(fg);
   forceTable_ = new charts::FitTable;
+  forceTable_->horizontalHeader()->setSectionResizeMode(charts::FitTable::Parameters,
+                                                        QHeaderView::ResizeToContents);
+  forceTable_->setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
   forceSummary_ = new QLabel;
   forceSummary_->setWordWrap(true);
   forceSummary_->setTextInteractionFlags(Qt::TextSelectableByMouse);

@@ -321,6 +321,15 @@ SessionController::SessionController(QObject* parent)
   connect(
       &fitThread_, &QThread::started, fitWorker_, [] { detail::lowerThreadPriority(); },
       Qt::DirectConnection);
+  for (QThread* t : {&simThread_, &fitThread_}) {
+    connect(
+        t, &QThread::finished, worker_,
+        [sh = shared_] {
+          std::lock_guard<std::mutex> lock(sh->joinMutex);
+          ++sh->threadsEnded;
+        },
+        Qt::DirectConnection);
+  }
   connect(this, &SessionController::commandsPosted, worker_, &detail::SessionWorker::processCommands,
           Qt::QueuedConnection);
   connect(worker_, &detail::SessionWorker::fitRequested, fitWorker_, &detail::FitWorker::process,
@@ -353,6 +362,9 @@ void SessionController::shutdown() {
   fitThread_.quit();
   simThread_.wait();
   fitThread_.wait();
+  {
+    std::lock_guard<std::mutex> lock(shared_->joinMutex);  // see Shared::joinMutex
+  }
   // The threads have ended: the workers (and the sample) can go from here.
   delete worker_;
   delete fitWorker_;

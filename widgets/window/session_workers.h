@@ -74,6 +74,10 @@ struct Shared {
   Latest<LiveFrame> fitInput;  ///< to the fit worker
   Latest<LiveFits> fits;       ///< to the GUI
   Latest<SavedState> state;    ///< to the GUI
+  /// Locked by each worker thread as it ends (QThread::finished, in that thread) and by shutdown() after
+  /// joining: a handover ThreadSanitizer sees (QThread::wait's own is in uninstrumented Qt code).
+  std::mutex joinMutex;
+  int threadsEnded = 0;
   std::mutex errorMutex;
   std::deque<std::string> errors;  ///< to the GUI
 };
