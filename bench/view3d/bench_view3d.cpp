@@ -9,7 +9,9 @@
 //   move renders, as in use;
 //            the chain ribbons are re-placed for the new view every frame), and the CPU time of a
 //            frame summed over all threads (llvmpipe rasterises on worker threads): on a loaded
-//            machine frames/s drop, the CPU time is the work;
+//            machine frames/s drop, the CPU time is the work. Split into the main thread ("main")
+//            and the rest ("rast"), it gives "idle f/s" = 1000 / (main + rast / 2), an estimate of
+//            the rate on an otherwise idle machine with two cores;
 //   update   frames/s of setSnapshot + render (the GUI's live update of a running simulation);
 //   snapshot the setSnapshot cost alone (ms), and a pick (ms).
 // Options: --smoke (tiny scene, few frames: CTest checks that it runs), --frames N, --only TEXT (the
@@ -18,13 +20,18 @@
 // benchmarked views as PNGs).
 #include <sys/resource.h>
 
+#include <unistd.h>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QTest>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -48,8 +55,33 @@ double cpuSeconds() {
          1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
+// CPU seconds of the main thread (VTK, Qt, llvmpipe's vertex and setup stages) and of all the other
+// threads (llvmpipe's rasterisers), from /proc (10 ms ticks; a run of frames spans seconds).
+void threadCpu(double& mainSeconds, double& otherSeconds) {
+  mainSeconds = otherSeconds = 0;
+  const long tick = sysconf(_SC_CLK_TCK);
+  const std::string self = std::to_string(getpid());
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator("/proc/self/task", ec)) {
+    std::ifstream in(e.path() / "stat");
+    std::string line;
+    std::getline(in, line);
+    const auto close = line.rfind(')');  // the command name may contain spaces
+    if (close == std::string::npos) continue;
+    std::istringstream rest(line.substr(close + 2));
+    std::string field;
+    double utime = 0, stime = 0;
+    for (int i = 3; i <= 15 && rest >> field; ++i) {  // fields 14 and 15: utime, stime
+      if (i == 14) utime = std::stod(field);
+      if (i == 15) stime = std::stod(field);
+    }
+    const double secs = (utime + stime) / double(tick);
+    (e.path().filename() == self ? mainSeconds : otherSeconds) += secs;
+  }
+}
+
 struct Figures {
-  double rotateCpuMs = 0, updateCpuMs = 0;
+  double rotateCpuMs = 0, updateCpuMs = 0, mainMs = 0, otherMs = 0;
   double rotateFps = 0, updateFps = 0, snapshotMs = 0, pickMs = 0, firstFrameMs = 0;
 };
 
@@ -86,14 +118,21 @@ Figures measure(ForceNetworkView& view, const std::shared_ptr<const Snapshot>& s
   for (int run = 0; run < 3; ++run) {
     t.restart();
     const double cpu0 = cpuSeconds();
+    double main0 = 0, other0 = 0, main1 = 0, other1 = 0;
+    threadCpu(main0, other0);
     for (int i = 0; i < frames; ++i) {
       mouse(view, QEvent::MouseMove, start + QPoint(6 + 4 * (i % 60), (i / 60) * 2), Qt::LeftButton);
       view.repaint();
     }
     const double fps = frames / (double(t.nsecsElapsed()) * 1e-9);
     const double cpuMs = (cpuSeconds() - cpu0) * 1e3 / frames;
+    threadCpu(main1, other1);
     if (fps > f.rotateFps) f.rotateFps = fps;
-    if (run == 0 || cpuMs < f.rotateCpuMs) f.rotateCpuMs = cpuMs;
+    if (run == 0 || cpuMs < f.rotateCpuMs) {
+      f.rotateCpuMs = cpuMs;
+      f.mainMs = (main1 - main0) * 1e3 / frames;
+      f.otherMs = (other1 - other0) * 1e3 / frames;
+    }
   }
   mouse(view, QEvent::MouseButtonRelease, start + QPoint(6, 0), Qt::NoButton);
   drain();
@@ -219,8 +258,9 @@ int main(int argc, char** argv) {
     }
     std::printf("bench_view3d: ForceNetworkView %dx%d, %s, %d frames a figure\n", view.width(), view.height(),
                 std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "?", frames);
-    std::printf("%-24s %9s %9s %11s %9s %11s %9s %12s %10s %9s\n", "scene", "spheres", "chains", "rotate f/s",
-                "cpu ms/f", "update f/s", "cpu ms/f", "snapshot ms", "first ms", "pick ms");
+    std::printf("%-24s %8s %8s %10s %8s %8s %8s %10s %10s %8s %11s %8s %8s\n", "scene", "spheres", "chains",
+                "rotate f/s", "cpu ms", "main ms", "rast ms", "idle f/s", "update f/s", "cpu ms",
+                "snapshot ms", "first ms", "pick ms");
     for (const auto& s : scenes) {
       if (!only.empty() && std::string(s.name).find(only) == std::string::npos) continue;
       const auto snap = view3d_test::latticeSnapshot(s.L, 1.0, 11, s.target);
@@ -229,9 +269,13 @@ int main(int argc, char** argv) {
       o.chainThreshold = s.threshold;
       view.setOptions(o);
       const Figures f = measure(view, snap, frames);
-      std::printf("%-24s %9zu %9lld %11.1f %9.0f %11.1f %9.0f %12.1f %10.0f %9.2f\n", s.name,
-                  snap->positions.size(), static_cast<long long>(view.drawnChainCount()), f.rotateFps,
-                  f.rotateCpuMs, f.updateFps, f.updateCpuMs, f.snapshotMs, f.firstFrameMs, f.pickMs);
+      // Frames/s on an otherwise idle machine with two cores: the main thread's work in series with
+      // the rasterisers' work spread over the two cores (an estimate from the measured CPU times).
+      const double idleFps = 1000.0 / (f.mainMs + 0.5 * f.otherMs);
+      std::printf("%-24s %8zu %8lld %10.1f %8.0f %8.0f %8.0f %10.1f %10.1f %8.0f %11.1f %8.0f %8.2f\n",
+                  s.name, snap->positions.size(), static_cast<long long>(view.drawnChainCount()), f.rotateFps,
+                  f.rotateCpuMs, f.mainMs, f.otherMs, idleFps, f.updateFps, f.updateCpuMs, f.snapshotMs,
+                  f.firstFrameMs, f.pickMs);
       if (!figures.empty()) {
         const std::string png = figures + "/bench_" + std::to_string(snap->positions.size()) +
                                 (s.chains ? "_chains" : "") + (s.threshold > 0 ? "_strong" : "") + ".png";

@@ -7,6 +7,7 @@ if(NOT TARGET elaston_view3d)
 endif()
 
 function(elaston_view3d_test name main)
+  cmake_parse_arguments(ARG "RENDERS" "" "" ${ARGN})
   add_executable(${name} ${name}.cpp ${main})
   target_link_libraries(${name} PRIVATE elaston_view3d elaston_engine elaston_warnings Qt6::Gui Qt6::Widgets
                                         Qt6::Test GTest::gtest)
@@ -15,11 +16,17 @@ function(elaston_view3d_test name main)
   # labels stay a list (gtest_discover_tests flattens "gui;render" on its way to the generated script).
   gtest_add_tests(TARGET ${name} SOURCES ${name}.cpp TEST_LIST cases)
   set_tests_properties(${cases} PROPERTIES LABELS "gui;render" TIMEOUT 300)
+  # Under AddressSanitizer the GL driver (Mesa, unloaded at exit: frames of an "<unknown module>" that
+  # no suppression can name) and D-Bus leak a few hundred bytes; leak checking is left to the tests
+  # that do not render. Every other ASan and UBSan check stays on.
+  if(ARG_RENDERS AND CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+    set_tests_properties(${cases} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endif()
 endfunction()
 
 elaston_view3d_test(test_view3d_network network_main.cpp)
-elaston_view3d_test(test_view3d_headless headless_main.cpp)
-elaston_view3d_test(test_view3d_widget gui_main.cpp)
+elaston_view3d_test(test_view3d_headless headless_main.cpp RENDERS)
+elaston_view3d_test(test_view3d_widget gui_main.cpp RENDERS)
 
 # Debian's VTK Qt module is built against Qt5; nothing of ours may load Qt5 next to Qt6.
 add_test(NAME view3d.no_qt5

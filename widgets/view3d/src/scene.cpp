@@ -51,7 +51,9 @@ constexpr const char* kSphereSplat =
     "  vec3 nrm = vec3(offsetVCVSOutput.xy, sqrt(1.0 - d2));\n"
     "  vec3 lgt = normalize(vec3(-0.35, 0.45, 1.0));\n"
     "  float dif = max(dot(nrm, lgt), 0.0);\n"
-    "  float spc = pow(max(dot(nrm, normalize(lgt + vec3(0.0, 0.0, 1.0))), 0.0), 40.0);\n"
+    // The highlight h^32 by squaring: pow() is an exp and a log per fragment on llvmpipe.
+    "  float spc = max(dot(nrm, normalize(lgt + vec3(0.0, 0.0, 1.0))), 0.0);\n"
+    "  spc *= spc; spc *= spc; spc *= spc; spc *= spc; spc *= spc;\n"
     "  diffuseColor = diffuseColor * (0.22 + 0.78 * dif) + vec3(0.30 * spc);\n"
     "  ambientColor = vec3(0.0);\n";
 
