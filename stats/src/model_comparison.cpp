@@ -92,8 +92,8 @@ ModelComparison compareModels(std::span<const double> energies, const MlOptions&
     c.summary += " The BE fit has mu at its bound 0-: report the one-sided limit, not an error.";
   if (c.beDegenerateToMB) c.summary += " The BE fit runs to mu -> -inf: BE adds nothing to MB on these data.";
   c.summary += " KS distances (fitted parameters; use bootstrapGoodnessOfFit for p-values): BE " +
-               detail::fmt(c.scores[0].ks) + ", MB " + detail::fmt(c.scores[1].ks) + ", gamma " +
-               detail::fmt(c.scores[2].ks) + ".";
+               fixed(c.scores[0].ks, 4) + ", MB " + fixed(c.scores[1].ks, 4) + ", gamma " +
+               fixed(c.scores[2].ks, 4) + ".";
   return c;
 }
 

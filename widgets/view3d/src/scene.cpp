@@ -519,8 +519,9 @@ std::array<double, 13> Scene::Impl::viewSignature() const {
 void Scene::Impl::onRenderStart(vtkObject*, unsigned long, void*) {
   if (chainCount > 0 && viewSignature() != placedFor) placeChains();
   // Text in proportion to the image height, so a large PNG has the same layout as the screen.
-  const int h = renderer->GetSize()[1];
-  const int labels = std::clamp(h / 40, 9, 400);
+  // In a narrow view the width limits it too, or the title and labels run off the right edge.
+  const int h = renderer->GetSize()[1], w = renderer->GetSize()[0];
+  const int labels = std::clamp(std::min(h / 40, w / 34), 9, 400);
   if (labels != barFontSize) {
     barFontSize = labels;
     scalarBar->GetLabelTextProperty()->SetFontSize(labels);
@@ -553,7 +554,8 @@ void Scene::Impl::updateScalarBar() {
   const int exponent = top > 0 ? static_cast<int>(std::floor(std::log10(top))) : 0;
   const bool scaled = exponent <= -2 || exponent >= 3;
   const double unit = scaled ? std::pow(10.0, exponent) : 1.0;
-  std::string title = chains ? "elaston energy" : "elaston energy\nper sphere";
+  // Two lines: one is wider than the bar and runs off a narrow view.
+  std::string title = chains ? "elaston\nenergy" : "elaston energy\nper sphere";
   // ASCII exponent: VTK's embedded font has the superscript digits but not the superscript minus.
   if (scaled) title += "\n(\u00d71e" + std::to_string(exponent) + ")";
   vtkLookupTable* lut = chains ? chainLut : sphereLut;
