@@ -131,9 +131,26 @@ def ks_distance(compare, a, b):
     return json.loads(out.strip().splitlines()[-1])
 
 
+def elastic_csv(csv_path):
+    """The contacts without the force column, for the fits: `elaston analyze` then takes F = Kn overlap, the
+    elastic force of the force law (E = F^2 / (2 Kn)). At rest it equals the total normal force except in
+    contacts that are opening with a near-zero overlap, whose dashpot pull makes the total slightly
+    negative (seen in both codes at p R/Kn = 1e-5, |F| < 1e-4 <F>), which analyze rightly refuses as a
+    force. Energies and overlaps are the codes' own."""
+    out = csv_path[:-4] + "_elastic.csv"
+    with open(csv_path) as f, open(out, "w", newline="") as g:
+        r = csv.DictReader(f)
+        w = csv.writer(g)
+        w.writerow(["id1", "id2", "overlap", "energy"])
+        for row in r:
+            w.writerow([row["id1"], row["id2"], row["overlap"], row["energy"]])
+    return out
+
+
 def fit(elaston, compare, csv_path, out_dir):
     """Bose-Einstein beta and mu (unbinned ML on the sphere-sphere elaston energies) of a contact file:
     `elaston analyze` if built, else peers_compare's fallback with the stats library."""
+    csv_path = elastic_csv(csv_path)
     if elaston:
         cmd = [elaston, "analyze", csv_path, "--out", out_dir, "--kn", repr(KN)]
         source = "elaston analyze"
@@ -422,6 +439,8 @@ def main():
     ap.add_argument("--no-relax", action="store_true")
     ap.add_argument("--no-fire", dest="fire", action="store_false", help="skip the workbench's FIRE runs")
     ap.add_argument("--smoke", action="store_true")
+    ap.add_argument("--refit", action="store_true",
+                    help="redo only the fits, the KS distances and the tables of the run in --out (its summary.json)")
     a = ap.parse_args()
     if a.smoke:
         a.edge, a.pressures, a.seeds, a.no_throughput, a.fire, a.max_steps = 5, "1e-3", "1", True, False, 200000
@@ -452,6 +471,19 @@ def main():
 
     t0 = time.time()
     relax, thr = [], []
+    if a.refit:
+        old = read_json(os.path.join(a.out, "summary.json"))
+        relax, thr = old["relax"], old["throughput"]
+        a.edge, a.pressures, a.seeds = old["edge"], old["pressures"], old["seeds"]
+        a.throughput_pr = old.get("throughput_pr", a.throughput_pr)
+        for r in relax:
+            d = r["dir"]
+            r["ks"] = ks_distance(compare, os.path.join(d, "workbench_contacts.csv"), os.path.join(d, "lammps_contacts.csv"))
+            r["fit_workbench"] = fit(elaston, compare, os.path.join(d, "workbench_contacts.csv"),
+                                     os.path.join(d, "fit_workbench"))
+            r["fit_lammps"] = fit(elaston, compare, os.path.join(d, "lammps_contacts.csv"), os.path.join(d, "fit_lammps"))
+        a.no_relax = a.no_throughput = True
+        log("refit of %s: %d relaxations, %d throughput rows (timings as measured then)" % (a.out, len(relax), len(thr)))
     if not a.no_relax:
         log("relaxation (edge %g, pressures %s, seeds %s):" % (a.edge, a.pressures, a.seeds))
         for pr in a.pressures:
@@ -465,8 +497,11 @@ def main():
     text = tables(a, relax, thr, seed_ks)
     log(text)
     summary = {"lammps": lver.strip(), "elaston": elaston, "edge": a.edge, "pressures": a.pressures, "seeds": a.seeds,
+               "throughput_pr": a.throughput_pr,
                "relax": relax, "seed_ks": {repr(k): v for k, v in seed_ks.items()}, "throughput": thr,
                "seconds": time.time() - t0, "host": os.uname().nodename, "cpus": os.cpu_count()}
+    if a.refit:
+        summary["seconds"], summary["refit_seconds"] = old.get("seconds"), time.time() - t0
     with open(os.path.join(a.out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1, default=str)
     with open(os.path.join(a.out, "tables.md"), "w") as f:
