@@ -135,7 +135,7 @@ def elastic_csv(csv_path):
     """The contacts without the force column, for the fits: `elaston analyze` then takes F = Kn overlap, the
     elastic force of the force law (E = F^2 / (2 Kn)). At rest it equals the total normal force except in
     contacts that are opening with a near-zero overlap, whose dashpot pull makes the total slightly
-    negative (seen in both codes at p R/Kn = 1e-5, |F| < 1e-4 <F>), which analyze rightly refuses as a
+    negative (seen in both codes, |F| < 2e-4 <F>), which analyze rightly refuses as a
     force. Energies and overlaps are the codes' own."""
     out = csv_path[:-4] + "_elastic.csv"
     with open(csv_path) as f, open(out, "w", newline="") as g:
