@@ -12,6 +12,7 @@ PKGS=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   xvfb xauth libgl1-mesa-dri mesa-utils
   python3 python3-numpy python3-h5py
+  lammps
 )
 
 missing=()

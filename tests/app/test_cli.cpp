@@ -27,8 +27,13 @@ struct Result {
   std::string output;
 };
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(ELASTON_BIN) + " " + args + " 2>&1";
+/// Runs the binary. `renders`: it draws the 3D image (VTK on Mesa), whose GL driver leaks at exit from an
+/// unloaded module no suppression can name, so an ASan build checks everything but leaks there (the
+/// pipeline's own leaks are checked in-process by test_sweep and test_outputs). Other runs pass
+/// --set outputs.image3d=false.
+Result run(const std::string& args, bool renders = false) {
+  const std::string env = renders ? "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 " : "";
+  const std::string cmd = env + std::string(ELASTON_BIN) + " " + args + " 2>&1";
   Result r;
   FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -50,7 +55,7 @@ std::size_t distinctColours(const QImage& img) {
 
 TEST(Cli, QuickPresetWritesEveryOutput) {
   TempDir d("quick");
-  const Result r = run("run --preset quick --out " + d.path + " --jobs 2");
+  const Result r = run("run --preset quick --out " + d.path + " --jobs 2", true);
   ASSERT_EQ(r.status, 0) << r.output;
   for (const char* f : {"experiment.json", "summary.csv", "fits.csv", "report.html"})
     EXPECT_TRUE(fileExists(d / f)) << f;
@@ -112,7 +117,7 @@ TEST(Cli, QuickPresetWritesEveryOutput) {
 
   // Running again resumes: nothing to run, same results.
   const std::string before = readFile(d / "fits.csv");
-  const Result again = run("run --preset quick --out " + d.path + " --jobs 2");
+  const Result again = run("run --preset quick --out " + d.path + " --jobs 2", true);
   ASSERT_EQ(again.status, 0) << again.output;
   EXPECT_NE(again.output.find("0 run now, 6 read back"), std::string::npos) << again.output;
   EXPECT_EQ(readFile(d / "fits.csv"), before);
@@ -159,13 +164,14 @@ TEST(Cli, FromStateContinuesBitForBit) {
   TempDir d("from");
   const std::string small =
       " --set sample.lx=5 --set sample.ly=5 --set sample.lz=5 --set sweep.pressures=[50] "
-      "--set sweep.samples=1 --set outputs.bootstrapReplicas=0 --set outputs.figures=false";
+      "--set sweep.samples=1 --set outputs.bootstrapReplicas=0 --set outputs.figures=false "
+      "--set outputs.image3d=false";
   Result r =
       run("run --preset paper" + small + " --set tolerances.maxSteps=1000 --out " + (d / "cut") + " --quiet");
   ASSERT_NE(r.status, 0) << "a run stopped at its step limit is not a success";  // no converged sample
   ASSERT_TRUE(fileExists(d / "cut/samples/p00_s00/state.h5")) << r.output;
   r = run("run --from " + (d / "cut/samples/p00_s00/state.h5") + " --set tolerances.maxSteps=2000000 --out " +
-          (d / "cont") + " --quiet");
+          (d / "cont") + " --quiet --set outputs.image3d=false");
   ASSERT_EQ(r.status, 0) << r.output;
   r = run("run --preset paper" + small + " --out " + (d / "straight") + " --quiet");
   ASSERT_EQ(r.status, 0) << r.output;
@@ -189,7 +195,8 @@ TEST(Cli, CorruptOrForeignStateFileIsRefused) {
 
 TEST(Cli, AnalyzeReadsContactsFromAnywhere) {
   TempDir d("analyze");
-  const Result q = run("run --preset quick --set outputs.figures=false --out " + (d / "q") + " --quiet");
+  const Result q = run("run --preset quick --set outputs.figures=false --set outputs.image3d=false --out " +
+                       (d / "q") + " --quiet");
   ASSERT_EQ(q.status, 0) << q.output;
   const std::string contacts = d / "q/samples/p02_s00/elastons.csv";
   Result r = run("analyze " + contacts + " --kn 1e4 --bootstrap 0 --out " + (d / "a"));
@@ -229,7 +236,7 @@ TEST(Cli, CtrlCLeavesOnlyCompleteFilesAndResumes) {
   const std::string args =
       "run --preset paper --set sample.lx=6 --set sample.ly=6 --set sample.lz=6 "
       "--set sweep.pressures=[20,40] --set sweep.samples=4 --set outputs.bootstrapReplicas=0 "
-      "--set outputs.figures=false --jobs 2 --quiet --out " +
+      "--set outputs.figures=false --set outputs.image3d=false --jobs 2 --quiet --out " +
       d.path;
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);

@@ -17,3 +17,9 @@ set(tsan_env "TSAN_OPTIONS=ignore_noninstrumented_modules=1:suppressions=${CMAKE
 # of set_tests_properties, which shifts every property after LABELS (ENVIRONMENT and TIMEOUT were lost).
 add_test(NAME gui.workbench COMMAND test_workbench)
 set_tests_properties(gui.workbench PROPERTIES LABELS "gui;render" TIMEOUT 2400 ENVIRONMENT "${tsan_env}")
+# Under AddressSanitizer, D-Bus (through Qt) and the GL driver (Mesa, unloaded at exit: "<unknown module>"
+# frames no suppression can name) leak about 1 KB at exit; leak checking is left to the tests that do not
+# render (as tests/view3d does). Every other ASan and UBSan check stays on.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  set_property(TEST gui.workbench APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
