@@ -1,6 +1,8 @@
 #include "pipeline/analysis.h"
 
+#include <atomic>
 #include <cmath>
+#include <thread>
 #include <map>
 
 #include "elaston/stats/errors.h"
@@ -75,17 +77,29 @@ StudyAnalysis analyseStudy(const Experiment& e, const std::vector<SampleRecord>&
                                                    : r->task.pressure * (it->second - r->volume));
   }
 
-  for (std::size_t i = 0; i < a.ensemble.pressures.size(); ++i) {
-    const double p = a.ensemble.pressures[i].pressure;
-    std::vector<double> en, fo;
-    for (const SampleRecord* r : a.used)
-      if (std::fabs(r->task.pressure - p) <= 1e-9 * p) {
-        en.insert(en.end(), r->energies.begin(), r->energies.end());
-        fo.insert(fo.end(), r->forces.begin(), r->forces.end());
-      }
-    a.extras.push_back(computeExtras(p, std::move(en), std::move(fo), a.kn, e.outputs.bootstrapReplicas,
-                                     e.sweep.seed * 1000003ull + i));
-  }
+  // The force-law tables and the bootstraps of each pressure are independent: one thread per core. Each
+  // pressure's bootstrap seed depends only on its index, so the result does not depend on the threads.
+  const std::size_t np = a.ensemble.pressures.size();
+  a.extras.resize(np);
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i = next++; i < np; i = next++) {
+      const double p = a.ensemble.pressures[i].pressure;
+      std::vector<double> en, fo;
+      for (const SampleRecord* r : a.used)
+        if (std::fabs(r->task.pressure - p) <= 1e-9 * p) {
+          en.insert(en.end(), r->energies.begin(), r->energies.end());
+          fo.insert(fo.end(), r->forces.begin(), r->forces.end());
+        }
+      a.extras[i] = computeExtras(p, std::move(en), std::move(fo), a.kn, e.outputs.bootstrapReplicas,
+                                  e.sweep.seed * 1000003ull + i);
+    }
+  };
+  const std::size_t threads = std::min<std::size_t>(np, std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
   return a;
 }
 
