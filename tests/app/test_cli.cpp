@@ -32,7 +32,11 @@ struct Result {
 /// pipeline's own leaks are checked in-process by test_sweep and test_outputs). Other runs pass
 /// --set outputs.image3d=false.
 Result run(const std::string& args, bool renders = false) {
-  const std::string env = renders ? "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 " : "";
+  // Under ThreadSanitizer: Qt (not instrumented) hands QPainter's buffers to its own pooled threads, and
+  // TSan sees the new and the delete but not Qt's synchronisation; ignore_noninstrumented_modules drops
+  // reports whose frames are all in such libraries (as tests/gui does). No effect in other builds.
+  std::string env = "TSAN_OPTIONS=ignore_noninstrumented_modules=1:halt_on_error=1 ";
+  if (renders) env += "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ";
   const std::string cmd = env + std::string(ELASTON_BIN) + " " + args + " 2>&1";
   Result r;
   FILE* p = ::popen(cmd.c_str(), "r");
