@@ -95,6 +95,24 @@ bool parseInt(const std::string& s, long long& v) {
   }
 }
 
+/// The experiment of a command line: a preset (default paper), the keys of FILE over it, then each --set.
+Experiment composeExperiment(const std::string& presetName, const std::string& file,
+                             const std::vector<std::string>& sets) {
+  Experiment e = preset(presetName.empty() ? "paper" : presetName);
+  if (!file.empty()) e = loadExperiment(file, e);
+  for (auto& s : sets) applySetting(e, s);
+  e.validate();
+  return e;
+}
+
+/// --jobs N, [1, 256].
+int parseJobs(const std::string& v) {
+  long long n = 0;
+  if (!parseInt(v, n) || n < 1 || n > 256)
+    throw PipelineError("--jobs " + v + " is out of range: accepted an integer in [1, 256]");
+  return static_cast<int>(n);
+}
+
 std::string duration(double s) {
   if (s < 0) return "--:--";
   const long t = std::lround(s);
@@ -361,7 +379,7 @@ int finishStudy(const Experiment& e, const std::string& dir, const SweepResult& 
 int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostream& out, std::ostream& err) {
   std::string file, presetName, outDir, from;
   std::vector<std::string> sets;
-  long long jobs = 0;
+  int jobs = 0;
   bool quiet = false;
   for (std::size_t i = 1; i < a.size(); ++i) {
     const std::string& o = a[i];
@@ -381,9 +399,7 @@ int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostr
     } else if (o == "--out") {
       outDir = value("--out");
     } else if (o == "--jobs" || o == "-j") {
-      const std::string v = value("--jobs");
-      if (!parseInt(v, jobs) || jobs < 1 || jobs > 256)
-        throw PipelineError("--jobs " + v + " is out of range: accepted an integer in [1, 256]");
+      jobs = parseJobs(value("--jobs"));
     } else if (o == "--from") {
       from = value("--from");
     } else if (o == "--quiet" || o == "-q") {
@@ -444,12 +460,9 @@ int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostr
     return finishStudy(e, outDir, sweep, sv, out, err);
   }
 
-  Experiment e = preset(presetName.empty() ? "paper" : presetName);
-  if (!file.empty()) e = loadExperiment(file, e);
-  for (auto& s : sets) applySetting(e, s);
-  e.validate();
+  const Experiment e = composeExperiment(presetName, file, sets);
   SweepOptions so;
-  so.jobs = static_cast<int>(jobs);
+  so.jobs = jobs;
   so.cancel = &g_cancel;
   so.progress = [&](const SweepProgress& p) { printer(p); };
   if (!quiet)
@@ -504,11 +517,7 @@ int speedCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
         throw PipelineError("--samples " + v + " is out of range: accepted an integer in [1, 1000]");
       so.samples = static_cast<int>(n);
     } else if (o == "--jobs" || o == "-j") {
-      const std::string v = value("--jobs");
-      long long n;
-      if (!parseInt(v, n) || n < 1 || n > 256)
-        throw PipelineError("--jobs " + v + " is out of range: accepted an integer in [1, 256]");
-      so.jobs = static_cast<int>(n);
+      so.jobs = parseJobs(value("--jobs"));
     } else if (!o.empty() && o[0] == '-') {
       throw PipelineError("elaston speed-study: unknown option '" + o + "' (see elaston speed-study --help)");
     } else if (file.empty()) {
@@ -518,10 +527,7 @@ int speedCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
     }
   }
   if (outDir.empty()) throw PipelineError("elaston speed-study: --out DIR is required");
-  Experiment e = preset(presetName.empty() ? "paper" : presetName);
-  if (!file.empty()) e = loadExperiment(file, e);
-  for (auto& s : sets) applySetting(e, s);
-  e.validate();
+  const Experiment e = composeExperiment(presetName, file, sets);
   installInterruptHandler();
   so.cancel = &g_cancel;
   so.progress = [&](std::size_t done, std::size_t total) {
