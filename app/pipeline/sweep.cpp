@@ -263,7 +263,8 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::lock_guard<std::mutex> lock(m);
       --prog.running;
-      if (rec) {
+      const bool finished = rec.has_value();
+      if (finished) {
         busySeconds += secs;
         ++ranNow;
         ++result.ran;
@@ -274,7 +275,7 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
         result.errors.push_back(error);
         if (!records[i]) ++prog.failed, ++result.failed;
       }
-      if (rec || !error.empty()) report(t.id);
+      if (finished || !error.empty()) report(t.id);
     }
   };
   std::vector<std::thread> threads;
