@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QChartView>
 #include <QCheckBox>
 #include <QCloseEvent>
 #include <QComboBox>
@@ -33,6 +34,7 @@
 #include <QToolBar>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <array>
 #include <cmath>
 #include <exception>
 #include <thread>
@@ -62,6 +64,38 @@ using charts::formatNumber;
 using charts::formatValueError;
 
 namespace {
+
+// Holds back the repaints of some widgets while a batch of changes is applied, then lets them repaint
+// once, in the same pass of the event loop. Without it a fit result repainted the window four times
+// (each chart's scene settles in two queued calls, and QProgressBar::setValue repaints at once), and
+// with a QOpenGLWidget in the window every repaint composes the whole window: 10-15 ms each on
+// llvmpipe, back to back. The scenes' queued calls and the pending layout requests are delivered
+// before the repaints are let go, so what is painted is the settled chart.
+class HeldRepaints {
+ public:
+  HeldRepaints(std::initializer_list<QWidget*> widgets, std::initializer_list<QObject*> scenes)
+      : widgets_(widgets), scenes_(scenes) {
+    for (QWidget*& w : widgets_) {
+      if (w->updatesEnabled()) {
+        w->setUpdatesEnabled(false);
+      } else {
+        w = nullptr;  // held by someone else: theirs to release
+      }
+    }
+  }
+  ~HeldRepaints() {
+    if (!scenes_.empty()) QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+    for (QObject* s : scenes_) QCoreApplication::sendPostedEvents(s, QEvent::MetaCall);
+    for (QWidget* w : widgets_)
+      if (w) w->setUpdatesEnabled(true);
+  }
+  HeldRepaints(const HeldRepaints&) = delete;
+  HeldRepaints& operator=(const HeldRepaints&) = delete;
+
+ private:
+  std::vector<QWidget*> widgets_;
+  std::vector<QObject*> scenes_;
+};
 
 constexpr int kMaxRecent = 8;
 constexpr std::size_t kLargeSample = 4000;  // spheres above which the view shows the strong network only
@@ -246,6 +280,10 @@ QWidget* MainWindow::buildViewPanel() {
   viewTimer_->setSingleShot(true);
   connect(viewTimer_, &QTimer::timeout, this, [this] {
     if (!viewPending_) return;
+    if (const qint64 since = heavyClock_.elapsed(); since < kBreathMs) {
+      viewTimer_->start(static_cast<int>(kBreathMs - since));
+      return;
+    }
     renderClock_.restart();
     rendering_ = true;
     viewClock_.restart();
@@ -257,8 +295,23 @@ QWidget* MainWindow::buildViewPanel() {
     rendering_ = false;
     const qint64 cost = renderClock_.elapsed();
     viewInterval_ = std::clamp<qint64>(5 * cost, 200, 2000);
+    heavyClock_.restart();
+    if (fitsPending_) scheduleFits();
   });
   viewClock_.start();
+  heavyClock_.start();
+  fitsTimer_ = new QTimer(this);
+  fitsTimer_->setSingleShot(true);
+  connect(fitsTimer_, &QTimer::timeout, this, [this] {
+    if (!fitsPending_) return;
+    if (const qint64 since = heavyClock_.elapsed(); since < kBreathMs) {
+      fitsTimer_->start(static_cast<int>(kBreathMs - since));
+      return;
+    }
+    showFits(std::move(fitsPending_));
+    fitsPending_.reset();
+    heavyClock_.restart();
+  });
 
   pickLabel_ = new QLabel(tr("Click a sphere or a force chain to read it."), panel);
   pickLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -618,6 +671,7 @@ void MainWindow::onFrame(std::shared_ptr<const LiveFrame> frame) {
       statusBeta_->setText(QStringLiteral("β —"));
     }
   }
+  const HeldRepaints held({statusBar()}, {});
   const LiveStatus& s = frame->status;
   statusState_->setText(statusText(s));
   const QString color = s.status == RunStatus::BlewUp                    ? QStringLiteral("#b00020")
@@ -671,7 +725,23 @@ void MainWindow::showInView(std::shared_ptr<const Snapshot> snapshot, bool newSa
 
 void MainWindow::onFits(std::shared_ptr<const LiveFits> fits) {
   if (!frame_ || fits->generation != frame_->status.generation) return;  // of a sample since replaced
+  fitsPending_ = std::move(fits);  // a newer result replaces one not yet shown
+  scheduleFits();
+}
+
+// After the picture being drawn is on screen (frameSwapped calls this again), or at the latest 300 ms
+// after it was asked for (a hidden view never swaps), and kBreathMs after the last heavy update.
+void MainWindow::scheduleFits() {
+  qint64 wait = std::max<qint64>(0, kBreathMs - heavyClock_.elapsed());
+  if (rendering_) wait = std::max(wait, 300 - renderClock_.elapsed());
+  fitsTimer_->start(static_cast<int>(std::max<qint64>(0, wait)));
+}
+
+void MainWindow::showFits(std::shared_ptr<const LiveFits> fits) {
+  if (!frame_ || fits->generation != frame_->status.generation) return;  // of a sample since replaced
   fits_ = std::move(fits);
+  const HeldRepaints held({energyChart_, forceChart_, energyTable_, forceTable_},
+                          {energyChart_->chartView()->scene(), forceChart_->chartView()->scene()});
   showFitsOnCharts();
   const LiveFits& f = *fits_;
   if (f.ok) {

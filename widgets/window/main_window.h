@@ -137,6 +137,8 @@ class MainWindow : public QMainWindow {
   void onFrame(std::shared_ptr<const LiveFrame> frame);
   void showInView(std::shared_ptr<const Snapshot> snapshot, bool newSample);
   void onFits(std::shared_ptr<const LiveFits> fits);
+  void scheduleFits();
+  void showFits(std::shared_ptr<const LiveFits> fits);
   void showFitsOnCharts();
   void onState(std::shared_ptr<const SavedState> state);
   void onWorkerError(const QString& message);
@@ -188,6 +190,13 @@ class MainWindow : public QMainWindow {
   QElapsedTimer viewClock_, renderClock_;
   qint64 viewInterval_ = 200;  ///< ms between pictures, from the measured cost of one
   bool rendering_ = false;
+  // The two heavy things the GUI thread does while a sample runs (a new picture, new fits on the charts)
+  // are spaced by kBreathMs, so that input and timers are served between them (issue 5: no GUI frame
+  // over 100 ms). heavyClock_ restarts when either has been put on screen.
+  static constexpr qint64 kBreathMs = 25;
+  QTimer* fitsTimer_ = nullptr;
+  std::shared_ptr<const LiveFits> fitsPending_;
+  QElapsedTimer heavyClock_;
 
   // Sweep tab
   QProgressBar* sweepProgress_ = nullptr;
