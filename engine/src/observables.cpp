@@ -177,25 +177,41 @@ Observables Simulation::observables() const {
   // Rattlers: spheres with fewer than 4 contacts (frictionless; 2 with friction), removed iteratively.
   const int threshold = frictional() ? 2 : 4;
   {
+    // The non-rattlers are the largest set in which every sphere has at least `threshold` contacts with
+    // walls or with spheres of the set (a k-core: unique, whatever the order of removal). Peeled with a
+    // work list in O(contacts): removing one sphere lowers only its neighbours' counts. cnt ends as
+    // each non-rattler's contacts within the set.
     std::vector<int> cnt = nc;
     std::vector<char> rattler(N, 0);
-    bool changed = true;
-    while (changed) {
-      changed = false;
-      for (std::int64_t i = 0; i < N; ++i)
-        if (!rattler[i] && cnt[i] < threshold) {
-          rattler[i] = 1;
-          changed = true;
-        }
-      if (!changed) break;
-      std::fill(cnt.begin(), cnt.end(), 0);
-      for (const auto& c : elast) {
-        if (rattler[c.a]) continue;
+    std::vector<std::int32_t> start(N + 1, 0), nbr;
+    for (const auto& c : elast)
+      if (c.b >= 0) ++start[c.a + 1], ++start[c.b + 1];
+    for (std::int64_t i = 0; i < N; ++i) start[i + 1] += start[i];
+    nbr.resize(static_cast<std::size_t>(start[N]));
+    {
+      std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
+      for (const auto& c : elast)
         if (c.b >= 0) {
-          if (rattler[c.b]) continue;
-          ++cnt[c.b];
+          nbr[fill[c.a]++] = static_cast<std::int32_t>(c.b);
+          nbr[fill[c.b]++] = static_cast<std::int32_t>(c.a);
         }
-        ++cnt[c.a];
+    }
+    std::vector<std::int32_t> work;
+    for (std::int64_t i = 0; i < N; ++i)
+      if (cnt[i] < threshold) {
+        rattler[i] = 1;
+        work.push_back(static_cast<std::int32_t>(i));
+      }
+    while (!work.empty()) {
+      const std::int32_t i = work.back();
+      work.pop_back();
+      for (std::int32_t k = start[i]; k < start[i + 1]; ++k) {
+        const std::int32_t j = nbr[k];
+        if (rattler[j]) continue;
+        if (--cnt[j] < threshold) {
+          rattler[j] = 1;
+          work.push_back(j);
+        }
       }
     }
     std::int64_t nr = 0, sumc = 0;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "neighbors.h"
@@ -113,12 +114,13 @@ RunResult Simulation::advance(std::int64_t n) {
   RunResult r;
   const auto start = Clock::now();
   const int every = s_.config.tolerances.checkInterval;
+  std::optional<Observables> last;  // of the state after the last step (the last step is always checked)
   for (std::int64_t k = 0; k < n; ++k) {
     stepOnce();
     ++r.steps;
     if (s_.step % every == 0 || k + 1 == n) {
       const auto tc = Clock::now();
-      const Observables o = observables();
+      Observables o = observables();
       auto bad = checkHealth(o);
       profile_.checks += seconds(tc, Clock::now());
       if (bad) {
@@ -132,10 +134,11 @@ RunResult Simulation::advance(std::int64_t n) {
         return r;
       }
       if (s_.step % s_.config.integration.checkpointInterval < every) checkpoint_ = s_;
+      if (k + 1 == n) last = std::move(o);
     }
   }
   r.status = RunStatus::Running;
-  r.final = observables();
+  r.final = last ? std::move(*last) : observables();
   r.wallSeconds = seconds(start, Clock::now());
   return r;
 }

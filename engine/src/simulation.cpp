@@ -335,6 +335,68 @@ inline void halfKick(Vec3& v, const Vec3& f, const Vec3* fd, const Vec3* ft, con
   if (method == Relaxation::Local) kb.local -= hv * dot(damp, avg);
 }
 
+// The hot path of the common scene (frictionless, no gravity, no viscous or local damping: FIRE and the
+// letter's dashpots): the passes of stepOnce() with nothing a scene does not need. The same operations
+// in the same order as the general path (halfKick with damp = 0), so the trajectory is bit-identical;
+// only the run-time branches, the unused weight division and the unused books are gone.
+template <bool Books>
+double plainKickDrift(State& s, std::int32_t i0, std::int32_t i1, double h, double dt, Vec3* vp,
+                      KickBooks& kb) {
+  double md2 = 0;
+  Vec3* __restrict v = s.v.data();
+  Vec3* __restrict x = s.x.data();
+  Vec3* __restrict f = s.f.data();
+  Vec3* __restrict fd = Books ? s.fd.data() : nullptr;
+  const double* __restrict invMass = s.invMass.data();
+  const Vec3* __restrict xRef = s.list.xRef.data();
+  double dash = kb.dashpot;  // in a register: the same sum in the same order
+  for (std::int32_t i = i0; i < i1; ++i) {
+    const double im = invMass[i];
+    const Vec3 v0 = v[i];
+    v[i] += (f[i] + Vec3{}) * (h * im);
+    if constexpr (Books) {
+      const Vec3 avg = (v0 + v[i]) * 0.5;
+      dash -= h * dot(fd[i], avg);
+      fd[i] = Vec3{};
+    }
+    vp[i] = v[i] + f[i] * (h * im);
+    x[i].x += dt * v[i].x;
+    x[i].y += dt * v[i].y;
+    x[i].z += dt * v[i].z;
+    const Vec3 d = x[i] - xRef[i];
+    md2 = std::max(md2, d.x * d.x + d.y * d.y + d.z * d.z);
+    f[i] = Vec3{};
+  }
+  kb.dashpot = dash;
+  return md2;
+}
+
+template <bool Books, bool Fire>
+void plainSecondKick(State& s, std::int32_t i0, std::int32_t i1, double h, ChunkSums& cs) {
+  Vec3* __restrict v = s.v.data();
+  const Vec3* __restrict f = s.f.data();
+  const Vec3* __restrict fd = Books ? s.fd.data() : nullptr;
+  const double* __restrict invMass = s.invMass.data();
+  double P = 0, f2 = 0, v2 = 0, ke = 0, dash = cs.books.dashpot;
+  for (std::int32_t i = i0; i < i1; ++i) {
+    const double im = invMass[i];
+    const Vec3 v0 = v[i];
+    v[i] += (f[i] + Vec3{}) * (h * im);
+    if constexpr (Books) {
+      const Vec3 avg = (v0 + v[i]) * 0.5;
+      dash -= h * dot(fd[i], avg);
+    }
+    if constexpr (Fire) {
+      P += dot(f[i], v[i]);
+      f2 += norm2(f[i]);
+      v2 += norm2(v[i]);
+      ke += 0.5 * norm2(v[i]) / im;
+    }
+  }
+  cs.books.dashpot = dash;
+  cs.power = P, cs.f2 = f2, cs.v2 = v2, cs.t2 = 0, cs.w2 = 0, cs.kinetic = ke;
+}
+
 }  // namespace
 
 void Simulation::wallHalfKick_(double h, KickBooks& kb) {
@@ -384,9 +446,16 @@ void Simulation::stepOnce() {
   auto t0 = Clock::now();
   if (I.vp.size() != s_.v.size()) I.vp.resize(s_.v.size());
   Vec3* vp = I.vp.data();
+  const bool plain = !fric && !gravity && method != Relaxation::Viscous && method != Relaxation::Local;
   lanes_([&](int k) {
     ChunkSums& cs = sums[k];
     cs = ChunkSums{};
+    if (plain) {
+      cs.maxDisp2 =
+          books ? plainKickDrift<true>(s_, I.chunkBegin[k], I.chunkBegin[k + 1], h, dt, vp, cs.books)
+                : plainKickDrift<false>(s_, I.chunkBegin[k], I.chunkBegin[k + 1], h, dt, vp, cs.books);
+      return;
+    }
     double md2 = 0;
     for (std::int32_t i = I.chunkBegin[k]; i < I.chunkBegin[k + 1]; ++i) {
       Vec3& vi = s_.v[i];
@@ -464,6 +533,15 @@ void Simulation::stepOnce() {
     cs = ChunkSums{};
     const std::int32_t i0 = I.chunkBegin[k], i1 = I.chunkBegin[k + 1];
     reduceChunk_(i0, i1, cs);
+    if (plain) {
+      if (books)
+        fire ? plainSecondKick<true, true>(s_, i0, i1, h, cs)
+             : plainSecondKick<true, false>(s_, i0, i1, h, cs);
+      else
+        fire ? plainSecondKick<false, true>(s_, i0, i1, h, cs)
+             : plainSecondKick<false, false>(s_, i0, i1, h, cs);
+      return;
+    }
     double P = 0, f2 = 0, v2 = 0, t2s = 0, w2 = 0, ke = 0;
     for (std::int32_t i = i0; i < i1; ++i) {
       Vec3& vi = s_.v[i];
