@@ -1,9 +1,10 @@
 #include "pipeline/analysis.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <thread>
 #include <map>
+#include <thread>
 
 #include "elaston/stats/errors.h"
 #include "statefile/state_file.h"
@@ -45,7 +46,8 @@ PressureExtras computeExtras(double pressure, std::vector<double> energies, std:
   return x;
 }
 
-StudyAnalysis analyseStudy(const Experiment& e, const std::vector<SampleRecord>& records) {
+StudyAnalysis analyseStudy(const Experiment& e, const std::vector<SampleRecord>& records,
+                           std::vector<PressureExtras> ready) {
   StudyAnalysis a;
   a.kn = e.config.material.kn;
   for (const SampleRecord& r : records) (r.converged ? a.used : a.excluded).push_back(&r);
@@ -77,30 +79,55 @@ StudyAnalysis analyseStudy(const Experiment& e, const std::vector<SampleRecord>&
                                                    : r->task.pressure * (it->second - r->volume));
   }
 
-  // The force-law tables and the bootstraps of each pressure are independent: one thread per core. Each
-  // pressure's bootstrap seed depends only on its index, so the result does not depend on the threads.
+  // The force-law tables and the bootstraps of each pressure are independent: one thread per core, for
+  // the pressures the sweep has not done already.
   const std::size_t np = a.ensemble.pressures.size();
   a.extras.resize(np);
+  std::vector<std::vector<const SampleRecord*>> groups(np);
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < np; ++i) {
+    const double p = a.ensemble.pressures[i].pressure;
+    for (const SampleRecord* r : a.used)
+      if (std::fabs(r->task.pressure - p) <= 1e-9 * p) groups[i].push_back(r);
+    std::vector<std::string> ids;
+    for (const SampleRecord* r : groups[i]) ids.push_back(r->task.id);
+    auto it =
+        std::find_if(ready.begin(), ready.end(), [&](const PressureExtras& x) { return x.sampleIds == ids; });
+    if (it != ready.end()) {
+      a.extras[i] = std::move(*it);
+    } else {
+      todo.push_back(i);
+    }
+  }
   std::atomic<std::size_t> next{0};
   auto work = [&] {
-    for (std::size_t i = next++; i < np; i = next++) {
-      const double p = a.ensemble.pressures[i].pressure;
-      std::vector<double> en, fo;
-      for (const SampleRecord* r : a.used)
-        if (std::fabs(r->task.pressure - p) <= 1e-9 * p) {
-          en.insert(en.end(), r->energies.begin(), r->energies.end());
-          fo.insert(fo.end(), r->forces.begin(), r->forces.end());
-        }
-      a.extras[i] = computeExtras(p, std::move(en), std::move(fo), a.kn, e.outputs.bootstrapReplicas,
-                                  e.sweep.seed * 1000003ull + i);
-    }
+    for (std::size_t k = next++; k < todo.size(); k = next++)
+      a.extras[todo[k]] = pressureExtras(e, groups[todo[k]]);
   };
-  const std::size_t threads = std::min<std::size_t>(np, std::max(1u, std::thread::hardware_concurrency()));
+  const std::size_t threads =
+      std::min<std::size_t>(todo.size(), std::max(1u, std::thread::hardware_concurrency()));
   std::vector<std::thread> pool;
   for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
   for (auto& t : pool) t.join();
   return a;
+}
+
+PressureExtras pressureExtras(const Experiment& e, const std::vector<const SampleRecord*>& samples) {
+  if (samples.empty()) throw PipelineError("pressureExtras: no samples");
+  std::vector<double> en, fo;
+  std::vector<std::string> ids;
+  for (const SampleRecord* r : samples) {
+    en.insert(en.end(), r->energies.begin(), r->energies.end());
+    fo.insert(fo.end(), r->forces.begin(), r->forces.end());
+    ids.push_back(r->task.id);
+  }
+  const SampleTask& t = samples.front()->task;
+  PressureExtras x = computeExtras(t.pressure, std::move(en), std::move(fo), e.config.material.kn,
+                                   e.outputs.bootstrapReplicas,
+                                   e.sweep.seed * 1000003ull + static_cast<std::uint64_t>(t.pressureIndex));
+  x.sampleIds = std::move(ids);
+  return x;
 }
 
 ContactAnalysis analyseContacts(std::vector<double> energies, std::vector<double> forces, double kn,

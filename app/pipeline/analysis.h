@@ -17,6 +17,9 @@ namespace elaston::pipeline {
 
 struct PressureExtras {
   double pressure = 0;
+  /// The samples pooled (task ids, task order): a result computed during the sweep is used by
+  /// analyseStudy only for the same set.
+  std::vector<std::string> sampleIds;
   std::vector<double> energies, forces;  ///< pooled, E > 0
   stats::ForceLawComparison forceLaws;
   std::string forceLawMessage;  ///< why the comparison did not run, if it did not
@@ -35,8 +38,15 @@ struct StudyAnalysis {
   std::string message;  ///< empty when the analysis ran
 };
 
-/// Throws PipelineError if no sample converged.
-StudyAnalysis analyseStudy(const Experiment& e, const std::vector<SampleRecord>& records);
+/// Throws PipelineError if no sample converged. `ready` holds extras already computed (by the sweep, as
+/// each pressure finished: pressureExtras()); the others are computed here, in parallel.
+StudyAnalysis analyseStudy(const Experiment& e, const std::vector<SampleRecord>& records,
+                           std::vector<PressureExtras> ready = {});
+
+/// The extras of one pressure: its converged samples (task order, all of one pressure) pooled. The
+/// bootstrap seed depends only on the experiment's seed and the pressure's index in the sweep, so the
+/// result is the same whichever thread computes it and whenever.
+PressureExtras pressureExtras(const Experiment& e, const std::vector<const SampleRecord*>& samples);
 
 /// The pooled extras of one set of contacts: force-law table (needs forces) and bootstrap p-values.
 PressureExtras computeExtras(double pressure, std::vector<double> energies, std::vector<double> forces,

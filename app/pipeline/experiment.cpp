@@ -480,6 +480,11 @@ Experiment preset(const std::string& name) {
     // engine's dtFactor 0.15 ends 6% (1.5 lattice standard errors) below the converged reference beta at
     // p = 10, while 0.1 stays within 0.6 of them at p = 10 and p = 52 for about the same steps.
     e.config.integration.dtFactor = 0.1;
+    // The study needs the elastons, the volumes and the wall work, not the dashpots' column of the
+    // energy ledger: without it a step costs ~20% less and the trajectory is the same bit for bit (the
+    // blow-up checks still see NaN, escapes and energy above the work done). `--set
+    // integration.exactEnergyBooks=true` brings the column back.
+    e.config.integration.exactEnergyBooks = false;
     e.sweep.pressureFrom = 1;
     e.sweep.pressureTo = 100;
     e.sweep.pressureCount = 8;

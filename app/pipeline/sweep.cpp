@@ -212,6 +212,14 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
       options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   jobs = std::max(1, std::min<int>(jobs, static_cast<int>(todo.size())));
 
+  // Samples still to run per pressure: when one reaches 0, its extras can be computed.
+  std::vector<int> toRun;
+  for (std::size_t i : todo) {
+    const auto g = static_cast<std::size_t>(tasks[i].pressureIndex);
+    if (g >= toRun.size()) toRun.resize(g + 1, 0);
+    ++toRun[g];
+  }
+
   std::mutex m;
   SweepProgress prog;
   prog.total = tasks.size();
@@ -261,7 +269,7 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
         error = t.id + ": " + ex.what();
       }
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::lock_guard<std::mutex> lock(m);
+      std::unique_lock<std::mutex> lock(m);
       --prog.running;
       const bool finished = rec.has_value();
       if (finished) {
@@ -276,6 +284,22 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
         if (!records[i]) ++prog.failed, ++result.failed;
       }
       if (finished || !error.empty()) report(t.id);
+      const auto g = static_cast<std::size_t>(t.pressureIndex);
+      if (--toRun[g] > 0 || !options.extrasAsPressuresFinish || cancelled()) continue;
+      std::vector<const SampleRecord*> group;  // complete: no worker writes these records any more
+      for (std::size_t j = 0; j < tasks.size(); ++j)
+        if (tasks[j].pressureIndex == t.pressureIndex && records[j] && records[j]->converged)
+          group.push_back(&*records[j]);
+      if (group.empty()) continue;
+      lock.unlock();
+      std::optional<PressureExtras> x;
+      try {
+        x = pressureExtras(e, group);
+      } catch (const std::exception&) {
+        // left to analyseStudy, which reports what fails
+      }
+      lock.lock();
+      if (x) result.extras.push_back(std::move(*x));
     }
   };
   std::vector<std::thread> threads;

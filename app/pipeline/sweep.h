@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/analysis.h"
 #include "pipeline/experiment.h"
 #include "pipeline/sample_run.h"
 
@@ -26,13 +27,18 @@ struct SweepOptions {
   const std::atomic<bool>* cancel = nullptr;
   /// Called (serialised, from any thread) when a sample starts or finishes.
   std::function<void(const SweepProgress&)> progress;
+  /// When the last sample of a pressure finishes, the worker that ran it computes that pressure's
+  /// extras (force-law table, bootstraps: most of the statistics' time) while the other workers go on
+  /// relaxing; analyseStudy() then uses them (SweepResult::extras).
+  bool extrasAsPressuresFinish = true;
 };
 
 struct SweepResult {
   std::vector<SampleRecord> records;  ///< every complete sample, in task order (run now or read back)
   std::size_t ran = 0, skipped = 0, failed = 0;
   bool cancelled = false;
-  std::vector<std::string> errors;  ///< one line per failed sample (blew up, or an error writing it)
+  std::vector<std::string> errors;     ///< one line per failed sample (blew up, or an error writing it)
+  std::vector<PressureExtras> extras;  ///< of the pressures finished during this run (any order)
 };
 
 /// Runs (or resumes) the sweep in `dir`. Throws PipelineError if dir cannot be written or holds the

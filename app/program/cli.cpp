@@ -350,7 +350,7 @@ int finishStudy(const Experiment& e, const std::string& dir, const SweepResult& 
   }
   StudyAnalysis a;
   try {
-    a = analyseStudy(e, sweep.records);
+    a = analyseStudy(e, sweep.records, sweep.extras);
   } catch (const PipelineError& ex) {
     writeFileAtomic(dir + "/summary.csv", summaryCsv(sweep.records, a));
     err << "error: " << ex.what() << "\n";

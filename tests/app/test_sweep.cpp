@@ -34,10 +34,48 @@ std::string summaryWithoutTiming(const std::string& dir) {
 }
 
 void finish(const Experiment& e, const std::string& dir, const SweepResult& r) {
-  const StudyAnalysis a = analyseStudy(e, r.records);
+  const StudyAnalysis a = analyseStudy(e, r.records, r.extras);
   writeStudyOutputs(e, dir, r, a, nullptr);
 }
 }  // namespace
+
+// The extras (force-law tables, bootstraps) of a pressure are computed by the worker that finishes its
+// last sample, while the other goes on relaxing: the same numbers as computing them all at the end.
+TEST(Sweep, ExtrasComputedAsPressuresFinishEqualThoseComputedAfter) {
+  Experiment e = smallExperiment();
+  e.outputs.bootstrapReplicas = 5;
+  TempDir d1("extras_during"), d2("extras_after");
+  SweepOptions during, after;
+  during.jobs = after.jobs = 2;
+  after.extrasAsPressuresFinish = false;
+  const SweepResult r1 = runSweep(e, d1.path, during);
+  const SweepResult r2 = runSweep(e, d2.path, after);
+  EXPECT_EQ(r1.extras.size(), 2u) << "one per pressure, computed during the sweep";
+  EXPECT_TRUE(r2.extras.empty());
+  for (const PressureExtras& x : r1.extras) {
+    EXPECT_EQ(x.sampleIds.size(), 2u);
+    EXPECT_TRUE(x.bootstrapBe.ok) << x.bootstrapBe.message;
+    EXPECT_EQ(x.bootstrapBe.replicas + x.bootstrapBe.failedReplicas, 5u);
+  }
+  const StudyAnalysis a1 = analyseStudy(e, r1.records, r1.extras);
+  const StudyAnalysis a2 = analyseStudy(e, r2.records);
+  ASSERT_EQ(a1.extras.size(), a2.extras.size());
+  for (std::size_t i = 0; i < a1.extras.size(); ++i) {
+    EXPECT_EQ(a1.extras[i].sampleIds, a2.extras[i].sampleIds);
+    EXPECT_EQ(a1.extras[i].bootstrapBe.ksReplicas, a2.extras[i].bootstrapBe.ksReplicas);
+    EXPECT_EQ(a1.extras[i].bootstrapMb.pValue, a2.extras[i].bootstrapMb.pValue);
+    EXPECT_EQ(a1.extras[i].forceLaws.bestByAicc, a2.extras[i].forceLaws.bestByAicc);
+  }
+  writeStudyOutputs(e, d1.path, r1, a1, nullptr);
+  writeStudyOutputs(e, d2.path, r2, a2, nullptr);
+  EXPECT_EQ(readFile(d1 / "fits.csv"), readFile(d2 / "fits.csv"));
+  // Extras of another set of samples (here: one sample fewer) are not used: recomputed for the set.
+  std::vector<SampleRecord> fewer(r1.records.begin() + 1, r1.records.end());
+  const StudyAnalysis a3 = analyseStudy(e, fewer, r1.extras);
+  ASSERT_FALSE(a3.extras.empty());
+  EXPECT_EQ(a3.extras[0].sampleIds.size(), 1u);
+  EXPECT_EQ(a3.extras[0].energies.size(), fewer[0].energies.size());
+}
 
 TEST(Sweep, OneAndTwoJobsGiveIdenticalSummaries) {
   const Experiment e = smallExperiment();

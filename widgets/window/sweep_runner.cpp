@@ -39,7 +39,7 @@ bool SweepRunner::start(const pipeline::Experiment& e, const std::string& dir, i
     }
     if (out->ok && !out->result.cancelled) {
       try {
-        out->analysis = pipeline::analyseStudy(e, out->result.records);
+        out->analysis = pipeline::analyseStudy(e, out->result.records, std::move(out->result.extras));
         out->analysed = true;
       } catch (const std::exception& ex) {
         out->analysisError = ex.what();
