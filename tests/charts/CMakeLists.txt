@@ -3,7 +3,9 @@
 function(elaston_charts_test name)
   add_executable(${name} ${name}.cpp charts_test_main.cpp)
   target_link_libraries(${name} PRIVATE elaston_charts Qt6::Svg elaston_warnings GTest::gtest)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  # Under ThreadSanitizer: Qt's and Mesa's own hand-overs are not seen (tests/support/qt_tsan_options.h).
+  target_compile_definitions(${name} PRIVATE ELASTON_TSAN_SUPPRESSIONS="${PROJECT_SOURCE_DIR}/tests/gui/tsan.supp")
   gtest_discover_tests(${name}
     PROPERTIES LABELS "gui" ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
     DISCOVERY_TIMEOUT 60)

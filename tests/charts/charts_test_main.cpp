@@ -4,6 +4,8 @@
 #include <QApplication>
 #include <cstdlib>
 
+#include "support/qt_tsan_options.h"
+
 int main(int argc, char** argv) {
   if (std::getenv("QT_QPA_PLATFORM") == nullptr) setenv("QT_QPA_PLATFORM", "offscreen", 1);
   QApplication app(argc, argv);

@@ -11,7 +11,9 @@ function(elaston_view3d_test name main)
   add_executable(${name} ${name}.cpp ${main})
   target_link_libraries(${name} PRIVATE elaston_view3d elaston_engine elaston_warnings Qt6::Gui Qt6::Widgets
                                         Qt6::Test GTest::gtest)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  # Under ThreadSanitizer: Qt's and Mesa's own hand-overs are not seen (tests/support/qt_tsan_options.h).
+  target_compile_definitions(${name} PRIVATE ELASTON_TSAN_SUPPRESSIONS="${PROJECT_SOURCE_DIR}/tests/gui/tsan.supp")
   # Tests found in the source at configure time (gtest_add_tests): plain add_test calls, so the two
   # labels stay a list (gtest_discover_tests flattens "gui;render" on its way to the generated script).
   gtest_add_tests(TARGET ${name} SOURCES ${name}.cpp TEST_LIST cases)

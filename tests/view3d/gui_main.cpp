@@ -9,6 +9,8 @@
 #include "elaston/view3d/display.h"
 #include "elaston/view3d/force_network_view.h"
 
+#include "support/qt_tsan_options.h"
+
 int main(int argc, char** argv) {
   bool listing = false;
   for (int i = 1; i < argc; ++i) listing = listing || std::strncmp(argv[i], "--gtest_list_tests", 18) == 0;

@@ -7,6 +7,8 @@
 
 #include "elaston/view3d/display.h"
 
+#include "support/qt_tsan_options.h"
+
 int main(int argc, char** argv) {
   bool listing = false;
   for (int i = 1; i < argc; ++i) listing = listing || std::strncmp(argv[i], "--gtest_list_tests", 18) == 0;
