@@ -339,6 +339,18 @@ inline void halfKick(Vec3& v, const Vec3& f, const Vec3* fd, const Vec3* ft, con
 // letter's dashpots): the passes of stepOnce() with nothing a scene does not need. The same operations
 // in the same order as the general path (halfKick with damp = 0), so the trajectory is bit-identical;
 // only the run-time branches, the unused weight division and the unused books are gone.
+// v += h f / m; returns the dashpots' share of the work, h fd . (v_old + v_new) / 2 (0 without books).
+template <bool Books>
+inline double plainHalfKick(Vec3& v, const Vec3& f, const Vec3* fd, double im, double h) {
+  const Vec3 v0 = v;
+  v += (f + Vec3{}) * (h * im);
+  if constexpr (Books) {
+    const Vec3 avg = (v0 + v) * 0.5;
+    return h * dot(*fd, avg);
+  }
+  return 0.0;
+}
+
 template <bool Books>
 double plainKickDrift(State& s, std::int32_t i0, std::int32_t i1, double h, double dt, Vec3* vp,
                       KickBooks& kb) {
@@ -352,11 +364,9 @@ double plainKickDrift(State& s, std::int32_t i0, std::int32_t i1, double h, doub
   double dash = kb.dashpot;  // in a register: the same sum in the same order
   for (std::int32_t i = i0; i < i1; ++i) {
     const double im = invMass[i];
-    const Vec3 v0 = v[i];
-    v[i] += (f[i] + Vec3{}) * (h * im);
+    const double w = plainHalfKick<Books>(v[i], f[i], fd + i, im, h);
     if constexpr (Books) {
-      const Vec3 avg = (v0 + v[i]) * 0.5;
-      dash -= h * dot(fd[i], avg);
+      dash -= w;
       fd[i] = Vec3{};
     }
     vp[i] = v[i] + f[i] * (h * im);
@@ -380,12 +390,8 @@ void plainSecondKick(State& s, std::int32_t i0, std::int32_t i1, double h, Chunk
   double P = 0, f2 = 0, v2 = 0, ke = 0, dash = cs.books.dashpot;
   for (std::int32_t i = i0; i < i1; ++i) {
     const double im = invMass[i];
-    const Vec3 v0 = v[i];
-    v[i] += (f[i] + Vec3{}) * (h * im);
-    if constexpr (Books) {
-      const Vec3 avg = (v0 + v[i]) * 0.5;
-      dash -= h * dot(fd[i], avg);
-    }
+    const double w = plainHalfKick<Books>(v[i], f[i], fd + i, im, h);
+    if constexpr (Books) dash -= w;
     if constexpr (Fire) {
       P += dot(f[i], v[i]);
       f2 += norm2(f[i]);
