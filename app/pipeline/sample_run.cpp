@@ -15,7 +15,9 @@ std::uint64_t mix(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-std::string statusToken(RunStatus s) {
+}  // namespace
+
+const char* statusToken(RunStatus s) {
   switch (s) {
     case RunStatus::Running:
       return "running";
@@ -30,7 +32,6 @@ std::string statusToken(RunStatus s) {
   }
   return "unknown";
 }
-}  // namespace
 
 std::uint64_t sampleSeed(std::uint64_t baseSeed, int sampleIndex) {
   return mix(mix(baseSeed) ^ static_cast<std::uint64_t>(sampleIndex + 1));

@@ -24,6 +24,10 @@ struct SampleTask {
   std::uint64_t seed = 0;  ///< lattice seed
 };
 
+/// A run status as written in result.json, summary.csv and state.h5: "running", "converged",
+/// "step_limit", "blew_up", "cancelled".
+const char* statusToken(RunStatus s);
+
 /// The tasks of a sweep, pressure-major.
 std::vector<SampleTask> planSweep(const Experiment& e);
 /// Lattice seed of sample k (a hash of the base seed and k: reproducible, independent streams).
@@ -35,7 +39,7 @@ SimulationConfig taskConfig(const Experiment& e, double pressure);
 /// (written last: its presence marks the sample complete) and samples/<id>/elastons.csv.
 struct SampleRecord {
   SampleTask task;
-  std::string status;  ///< runStatusName: "converged", "step limit", "blew up", "cancelled"
+  std::string status;  ///< statusToken(): "running", "converged", "step_limit", "blew_up", "cancelled"
   bool converged = false;
   std::string message;
   std::int64_t spheres = 0, contacts = 0, wallContacts = 0, rattlers = 0;

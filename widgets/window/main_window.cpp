@@ -34,7 +34,6 @@
 #include <QToolBar>
 #include <QToolButton>
 #include <QVBoxLayout>
-#include <array>
 #include <cmath>
 #include <exception>
 #include <thread>
@@ -304,12 +303,11 @@ QWidget* MainWindow::buildViewPanel() {
   fitsTimer_->setSingleShot(true);
   connect(fitsTimer_, &QTimer::timeout, this, [this] {
     if (!fitsPending_) return;
-    if (const qint64 since = heavyClock_.elapsed(); since < kBreathMs) {
-      fitsTimer_->start(static_cast<int>(kBreathMs - since));
+    if (fitsWait() > 0) {  // a picture was asked for or went on screen since this was scheduled
+      scheduleFits();
       return;
     }
-    showFits(std::move(fitsPending_));
-    fitsPending_.reset();
+    showFits(std::move(fitsPending_));  // leaves fitsPending_ empty
     heavyClock_.restart();
   });
 
@@ -731,10 +729,14 @@ void MainWindow::onFits(std::shared_ptr<const LiveFits> fits) {
 
 // After the picture being drawn is on screen (frameSwapped calls this again), or at the latest 300 ms
 // after it was asked for (a hidden view never swaps), and kBreathMs after the last heavy update.
-void MainWindow::scheduleFits() {
-  qint64 wait = std::max<qint64>(0, kBreathMs - heavyClock_.elapsed());
+qint64 MainWindow::fitsWait() const {
+  qint64 wait = kBreathMs - heavyClock_.elapsed();
   if (rendering_) wait = std::max(wait, 300 - renderClock_.elapsed());
-  fitsTimer_->start(static_cast<int>(std::max<qint64>(0, wait)));
+  return std::max<qint64>(0, wait);
+}
+
+void MainWindow::scheduleFits() {
+  fitsTimer_->start(static_cast<int>(fitsWait()));
 }
 
 void MainWindow::showFits(std::shared_ptr<const LiveFits> fits) {

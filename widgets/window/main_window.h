@@ -138,6 +138,7 @@ class MainWindow : public QMainWindow {
   void showInView(std::shared_ptr<const Snapshot> snapshot, bool newSample);
   void onFits(std::shared_ptr<const LiveFits> fits);
   void scheduleFits();
+  qint64 fitsWait() const;  ///< ms until new fits may go on the charts
   void showFits(std::shared_ptr<const LiveFits> fits);
   void showFitsOnCharts();
   void onState(std::shared_ptr<const SavedState> state);

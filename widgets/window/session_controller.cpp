@@ -22,22 +22,6 @@ constexpr auto kChunkBudget = std::chrono::milliseconds(40);     // then look at
 constexpr std::int64_t kChunkMaxSteps = 500;
 constexpr auto kFitInterval = std::chrono::milliseconds(250);
 
-const char* statusToken(RunStatus s) {
-  switch (s) {
-    case RunStatus::Running:
-      return "running";
-    case RunStatus::Converged:
-      return "converged";
-    case RunStatus::StepLimit:
-      return "step_limit";
-    case RunStatus::BlewUp:
-      return "blew_up";
-    case RunStatus::Cancelled:
-      return "cancelled";
-  }
-  return "unknown";
-}
-
 // Worker threads yield to the GUI thread: on a 2-core machine the event loop stays responsive while the
 // simulation and the fits use what is left. (Linux: the nice value is per thread.)
 void lowerThreadPriority() {
@@ -148,7 +132,7 @@ void SessionWorker::apply(Command& c) {
       saved->state = session_->simulation().saveState();
       saved->experimentJson = pipeline::toJson(setup_.experiment);
       saved->task = setup_.task;
-      saved->status = statusToken(status_);
+      saved->status = pipeline::statusToken(status_);
       saved->stateHash = session_->simulation().stateHash();
       saved->generation = generation_;
       if (shared_->state.put(std::move(saved))) emit stateMail();
