@@ -3,6 +3,7 @@
 //   bench_engine            full run: N = 1e3, 1e4, 1e5; all relaxation methods at three pressures
 //   bench_engine --smoke    tiny sizes, for CI (checks the benchmark runs; its numbers mean nothing)
 //   bench_engine --sizes 1000,10000 --methods fire,local --pressures 1e-4 --only relaxation
+//   bench_engine --only relaxation --methods fire --lanes 2   (relaxations on two threads)
 //
 // Throughput is measured on relaxed packings (the state a long run spends most steps in), frictionless
 // and frictional (mu = 0.5), with one lane on one thread and two lanes on two threads. The LAMMPS
@@ -35,6 +36,8 @@ struct Options {
   std::int64_t timedSteps = 2000;
   bool smoke = false;
   bool doThroughput = true, doRelaxation = true;
+  int lanes =
+      1;  ///< relaxation runs: force-loop lanes, each on its own thread (the trajectory depends on it)
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -197,6 +200,10 @@ void relaxation(const Options& opt) {
   std::printf("%-8s %8s %4s %9s %8s %9s %9s %8s %7s %7s %7s %9s %9s %9s\n", "method", "pR/Kn", "seed",
               "steps", "seconds", "unbal", "wallErr", "phi", "z", "E*", "cv(f)", "dPhi", "dMeanE", "status");
   const int nSeeds = opt.seeds;
+  ThreadPool pool(opt.lanes);
+  if (opt.lanes > 1)
+    std::printf("   %d lanes on %d threads (a different trajectory from one lane: compare steps too)\n",
+                opt.lanes, opt.lanes);
   for (double pr : opt.pressures) {
     const double p = pr * SimulationConfig{}.material.kn / 0.5;
     auto run = [&](Relaxation m, int seed, RunResult& r, FinalState& fin, FinalState& tight) {
@@ -204,7 +211,9 @@ void relaxation(const Options& opt) {
       SimulationConfig c = letterConfig(pr);
       c.relaxation.method = m;
       c.tolerances.maxSteps = opt.smoke ? 20000 : 1500000;
+      c.integration.lanes = opt.lanes;
       Simulation sim(sample, c, static_cast<std::uint64_t>(seed));
+      if (opt.lanes > 1) sim.setExecutor(&pool);
       r = sim.relax();
       fin = finalState(sim, p);
       tight = tighten(sim, p);
@@ -292,10 +301,16 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--seeds") {
       opt.seeds = std::atoi(next().c_str());
+    } else if (a == "--lanes") {
+      opt.lanes = std::atoi(next().c_str());
+      if (opt.lanes < 1 || opt.lanes > 64) {
+        std::fprintf(stderr, "--lanes %d is out of range: accepted [1, 64]\n", opt.lanes);
+        return 2;
+      }
     } else if (a == "--help") {
       std::printf(
           "usage: bench_engine [--smoke] [--sizes N,..] [--methods fire,fire2,local,viscous,dashpot]"
-          " [--pressures pR/Kn,..] [--seeds K] [--only throughput|relaxation]\n");
+          " [--pressures pR/Kn,..] [--seeds K] [--lanes L] [--only throughput|relaxation]\n");
       return 0;
     } else {
       std::fprintf(stderr, "unknown option %s (see --help)\n", a.c_str());
