@@ -19,9 +19,11 @@
 #include <vector>
 
 #include "elaston/simulation.h"
+#include "letter_scene.h"
 #include "parallel/thread_pool.h"
 
 using namespace elaston;
+using elaston::bench::FinalState, elaston::bench::finalState, elaston::bench::letterSample;
 
 namespace {
 
@@ -55,19 +57,6 @@ Relaxation parseMethod(const std::string& m) {
   if (m == "fire2") return Relaxation::Fire2;
   std::fprintf(stderr, "unknown method '%s' (accepted: fire, fire2, local, viscous, dashpot)\n", m.c_str());
   std::exit(2);
-}
-
-// A cube edge (diameters) whose thinned HCP lattice (keep 0.8) holds about n spheres.
-double edgeFor(double n) {
-  return std::round(std::cbrt(n / (0.8 * 1.32)));
-}
-
-Sample letterSample(double n, std::uint64_t seed) {
-  SampleSpec spec;
-  spec.lx = spec.ly = spec.lz = edgeFor(n);
-  spec.keep = 0.8;
-  spec.seed = seed;
-  return buildHcpSample(spec);
 }
 
 SimulationConfig letterConfig(double pRoverKn) {
@@ -143,30 +132,6 @@ void throughput(const Options& opt) {
       "(vsLAMMPS: LAMMPS gran/hooke's %.2f us per particle-step at N = 1e3 over ours; frictionless rows use"
       " the build without energy books, which LAMMPS does not keep either)\n",
       kLammpsUsPerParticleStep);
-}
-
-// The static state a run ended in: packing fraction, sphere-sphere contacts per sphere, mean elaston
-// energy in units of p^2 / Kn (walls included) and std(f) / <f> of the contact forces (walls included).
-struct FinalState {
-  double phi = 0, z = 0, energy = 0, cvForce = 0, meanE = 0;
-};
-
-FinalState finalState(const Simulation& sim, double p) {
-  FinalState s;
-  const auto snap = sim.snapshot();
-  const Observables& o = snap->observables;
-  double sf = 0, sf2 = 0, se = 0;
-  for (const Elaston& e : snap->elastons) {
-    sf += e.normalForce, sf2 += e.normalForce * e.normalForce, se += e.energy;
-  }
-  const double n = static_cast<double>(std::max<std::size_t>(1, snap->elastons.size()));
-  const double mf = sf / n;
-  s.phi = o.packingFraction;
-  s.z = o.coordination;
-  s.meanE = se / n;
-  s.energy = s.meanE * sim.config().material.kn / (p * p);
-  s.cvForce = std::sqrt(std::max(sf2 / n - mf * mf, 0.0)) / mf;
-  return s;
 }
 
 // Continues a run to 100x tighter tolerances (the stopping rule's own error is the difference).

@@ -26,6 +26,7 @@
 
 #include "elaston/simulation.h"
 #include "elaston/state.h"
+#include "letter_scene.h"
 
 using namespace elaston;
 
@@ -221,20 +222,6 @@ Probe probe(const Simulation& sim, int iterations) {
   return out;
 }
 
-struct Final {
-  double phi, z, energy, cv;
-};
-
-Final finalState(const Simulation& sim, double p) {
-  const auto snap = sim.snapshot();
-  double sf = 0, sf2 = 0, se = 0;
-  for (const Elaston& e : snap->elastons)
-    sf += e.normalForce, sf2 += e.normalForce * e.normalForce, se += e.energy;
-  const double n = static_cast<double>(std::max<std::size_t>(1, snap->elastons.size())), mf = sf / n;
-  return {snap->observables.packingFraction, snap->observables.coordination,
-          se / n * sim.config().material.kn / (p * p), std::sqrt(std::max(sf2 / n - mf * mf, 0.0)) / mf};
-}
-
 void setTolerances(State& st, double tol, std::int64_t maxSteps) {
   st.config.tolerances = Tolerances{};
   st.config.tolerances.maxSteps = maxSteps;
@@ -245,11 +232,11 @@ void setTolerances(State& st, double tol, std::int64_t maxSteps) {
 
 double worstHessianError = 0;
 
-void printRow(const char* what, const RunResult& r, const Final& f, const Probe& pr) {
+void printRow(const char* what, const RunResult& r, const bench::FinalState& f, const Probe& pr) {
   worstHessianError = std::max(worstHessianError, pr.hessianError);
   std::printf("  %-22s %8lld %7.2f %9.2e %7.4f %6.3f %6.3f %6.3f %10.3g %5d %8.1e\n", what,
               static_cast<long long>(r.steps), r.wallSeconds, r.final.unbalancedForce, f.phi, f.z, f.energy,
-              f.cv, pr.minRayleigh, pr.firstNegative, pr.hessianError);
+              f.cvForce, pr.minRayleigh, pr.firstNegative, pr.hessianError);
 }
 
 }  // namespace
@@ -302,13 +289,10 @@ int main(int argc, char** argv) {
   std::printf("  %-22s %8s %7s %9s %7s %6s %6s %6s %10s %5s %8s\n", "state / method", "steps", "seconds",
               "unbal", "phi", "z", "E*", "cv(f)", "minK", "it", "hessErr");
   for (int seed = 1; seed <= seeds; ++seed) {
-    SampleSpec spec;
-    spec.lx = spec.ly = spec.lz = smoke ? 5 : std::round(std::cbrt(1000 / (0.8 * 1.32)));
-    spec.keep = 0.8;
-    spec.seed = static_cast<std::uint64_t>(seed);
-    const Sample sample = buildHcpSample(spec);
+    // N ~ 1000 (edge 10); the smoke run's edge 5.
+    const Sample sample = bench::letterSample(smoke ? 132 : 1000, static_cast<std::uint64_t>(seed));
     SimulationConfig c;
-    const double kn = c.material.kn, R = 0.5 * spec.diameter;
+    const double kn = c.material.kn, R = 0.5 * SampleSpec{}.diameter;
     const double p = target * kn / R;
     c.walls.setHydrostatic(preload * kn / R);
     Simulation sim(sample, c, static_cast<std::uint64_t>(seed));
@@ -329,7 +313,7 @@ int main(int argc, char** argv) {
     {
       RunResult r;
       r.steps = before, r.wallSeconds = beforeSec, r.final = sim.observables();
-      printRow("stages before the last", r, finalState(sim, p), probe(sim, cgIterations));
+      printRow("stages before the last", r, bench::finalState(sim, p), probe(sim, cgIterations));
     }
     struct Method {
       const char* name;
@@ -346,7 +330,7 @@ int main(int argc, char** argv) {
       const double t0 = now();
       RunResult r = sim.relax();
       r.wallSeconds = now() - t0;
-      printRow(m.name, r, finalState(sim, p), probe(sim, cgIterations));
+      printRow(m.name, r, bench::finalState(sim, p), probe(sim, cgIterations));
     }
     {
       SimulationConfig d;
@@ -354,7 +338,7 @@ int main(int argc, char** argv) {
       d.tolerances.maxSteps = maxSteps;
       Simulation straight(sample, d, static_cast<std::uint64_t>(seed));
       const RunResult r = straight.relax();
-      printRow("straight fire (ref)", r, finalState(straight, p), probe(straight, cgIterations));
+      printRow("straight fire (ref)", r, bench::finalState(straight, p), probe(straight, cgIterations));
     }
   }
   // The probe is only as good as its Hessian: fail (the smoke test runs this) if it disagrees with the
