@@ -1,11 +1,18 @@
 #include "forces.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace elaston::detail {
 
 namespace {
+
+// x where mask is all ones, +0.0 where it is zero.
+inline double keepIf(double x, std::uint64_t mask) {
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) & mask);
+}
 
 template <bool Book>
 void frictionlessKernel(const State& s, std::int32_t b, std::int32_t e, Vec3* __restrict F,
@@ -23,10 +30,14 @@ void frictionlessKernel(const State& s, std::int32_t b, std::int32_t e, Vec3* __
     const double delta = R[i] + R[j] - r;
     const double inv = 1.0 / r;
     const double vn = ((v[i].x - v[j].x) * dx + (v[i].y - v[j].y) * dy + (v[i].z - v[j].z) * dz) * inv;
-    const bool touching = delta > 0.0;
-    const double fd = dashpotForce(gn, vn, delta, dt);
-    const double fn = touching ? kn * delta + fd : 0.0;
-    const double fs = fn * inv;
+    // Branch-free on contact (a bit mask selects): whether a listed pair touches is data-dependent, and
+    // compiled as a branch it made the loop's speed depend on where the linker put the code (1.4x slower
+    // in about 4% of layouts, bench/engine/code_layout.sh). Only the rare contact onset branches.
+    const std::uint64_t touching = -static_cast<std::uint64_t>(delta > 0.0);
+    double fd = -gn * vn;
+    if (__builtin_expect((touching & -static_cast<std::uint64_t>(delta < std::abs(vn) * dt)) != 0, 0))
+      fd = dashpotForce(gn, vn, delta, dt);  // contact onset: the partial-step dashpot
+    const double fs = keepIf(kn * delta + fd, touching) * inv;
     F[i].x += fs * dx;
     F[i].y += fs * dy;
     F[i].z += fs * dz;
@@ -34,7 +45,7 @@ void frictionlessKernel(const State& s, std::int32_t b, std::int32_t e, Vec3* __
     F[j].y -= fs * dy;
     F[j].z -= fs * dz;
     if constexpr (Book) {
-      const double ds = touching ? fd * inv : 0.0;
+      const double ds = keepIf(fd * inv, touching);
       FD[i].x += ds * dx;
       FD[i].y += ds * dy;
       FD[i].z += ds * dz;

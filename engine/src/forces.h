@@ -27,10 +27,10 @@ inline double dashpotForce(double gn, double vn, double delta, double dt) {
   return delta < std::abs(vn) * dt ? part : full;
 }
 
-/// Frictionless sphere-sphere forces of pairs [b, e) of the list, added into F. Returns the energy the
-/// dashpots took during this step (gn v_n^2 dt summed over contacts).
-/// The loop has no data-dependent branch: non-touching pairs add a zero force (select, not if),
-/// which measured faster than branching once the list holds ~30% non-contacts.
+/// Frictionless sphere-sphere forces of pairs [b, e) of the list, added into F.
+/// The loop has no data-dependent branch but the rare contact onset: non-touching pairs add +0.0
+/// through a bit mask (a plain `?:` select was compiled back into a branch on whether the pair touches,
+/// and the loop's speed then depended on the code layout).
 /// With FD != nullptr the dashpot share of each force is also added into FD (exact energy books).
 void pairForcesFrictionless(const State& s, std::int32_t b, std::int32_t e, Vec3* __restrict F,
                             Vec3* __restrict FD, const ContactParams& p);

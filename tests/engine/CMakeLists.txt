@@ -25,3 +25,6 @@ elaston_engine_test(test_hard_cases)
 elaston_engine_test(test_validation)
 elaston_engine_test(test_friction)
 elaston_engine_test(test_observables)
+# White-box: the pair kernel against the contact law (needs the engine's private header forces.h).
+elaston_engine_test(test_pair_kernel)
+target_include_directories(test_pair_kernel PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
