@@ -162,13 +162,13 @@ void relaxation(const Options& opt) {
       "   dPhi, dMeanE: how far the final state is from the same run continued to 100x tighter tolerances\n"
       "   reference (ref): the default (fire) run of the same seed continued to 100x tighter tolerances;\n"
       "   summary rows: mean over seeds of (method - ref), and in [] the seed-to-seed sd of ref\n");
+  if (opt.lanes > 1)
+    std::printf("   %d lanes on %d threads (a different trajectory from one lane: compare steps too)\n",
+                opt.lanes, opt.lanes);
   std::printf("%-8s %8s %4s %9s %8s %9s %9s %8s %7s %7s %7s %9s %9s %9s\n", "method", "pR/Kn", "seed",
               "steps", "seconds", "unbal", "wallErr", "phi", "z", "E*", "cv(f)", "dPhi", "dMeanE", "status");
   const int nSeeds = opt.seeds;
   ThreadPool pool(opt.lanes);
-  if (opt.lanes > 1)
-    std::printf("   %d lanes on %d threads (a different trajectory from one lane: compare steps too)\n",
-                opt.lanes, opt.lanes);
   for (double pr : opt.pressures) {
     const double p = pr * SimulationConfig{}.material.kn / 0.5;
     auto run = [&](Relaxation m, int seed, RunResult& r, FinalState& fin, FinalState& tight) {

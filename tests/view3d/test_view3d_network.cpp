@@ -219,3 +219,26 @@ TEST(View3dNetwork, EnergyColourMapRunsDarkToLight) {
   EXPECT_EQ(energyColor(7), energyColor(1));
   EXPECT_EQ(energyColor(std::nan("")), energyColor(0));
 }
+
+TEST(View3dNetwork, ScalarBarTicksAreRoundValuesFromZeroUpToTheTop) {
+  EXPECT_EQ(scalarBarTicks(8.02), (std::vector<double>{0, 2, 4, 6, 8}));
+  EXPECT_EQ(scalarBarTicks(1.0), (std::vector<double>{0, 0.2, 0.4, 0.6000000000000001, 0.8, 1.0}));
+  EXPECT_EQ(scalarBarTicks(0.0), (std::vector<double>{0}));
+  EXPECT_EQ(scalarBarTicks(std::nan("")), (std::vector<double>{0}));
+  EXPECT_EQ(scalarBarTicks(-3), (std::vector<double>{0}));
+  for (double top : {1e-7, 3.3e-4, 0.0123, 0.99, 1.01, 2.5, 7.3, 9.99, 10.0, 47.0, 1234.5, 8.7e6}) {
+    const auto t = scalarBarTicks(top);
+    ASSERT_GE(t.size(), 4u) << top;
+    ASSERT_LE(t.size(), 6u) << top;
+    EXPECT_EQ(t.front(), 0.0);
+    EXPECT_LE(t.back(), top * (1 + 1e-9)) << top;
+    const double step = t[1];
+    // A round step: 1, 2, 2.5 or 5 times a power of ten.
+    const double m = step / std::pow(10.0, std::floor(std::log10(step) + 1e-12));
+    EXPECT_TRUE(std::abs(m - 1) < 1e-9 || std::abs(m - 2) < 1e-9 || std::abs(m - 2.5) < 1e-9 ||
+                std::abs(m - 5) < 1e-9)
+        << top << ": step " << step;
+    for (std::size_t k = 1; k < t.size(); ++k) EXPECT_NEAR(t[k] - t[k - 1], step, 1e-9 * step) << top;
+    EXPECT_GT(t.back() + step, top * (1 - 1e-9)) << top << ": the ticks stop short of the top";
+  }
+}

@@ -60,6 +60,22 @@ std::array<double, 4> scalarBarRegion() {
   return {0.87, 0.10, 0.985, 0.90};
 }
 
+std::vector<double> scalarBarTicks(double top) {
+  if (!(top > 0) || !std::isfinite(top)) return {0.0};
+  // The smallest round step that leaves at most five intervals below top.
+  const double raw = top / 5;
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = 10 * decade;
+  for (double m : {1.0, 2.0, 2.5, 5.0})
+    if (m * decade >= raw * (1 - 1e-12)) {
+      step = m * decade;
+      break;
+    }
+  std::vector<double> ticks;
+  for (int k = 0; k <= 6 && k * step <= top * (1 + 1e-9); ++k) ticks.push_back(k * step);
+  return ticks;
+}
+
 double quantile(const std::vector<double>& values, double q, std::vector<double>& scratch) {
   if (values.empty()) return 0;
   scratch.assign(values.begin(), values.end());

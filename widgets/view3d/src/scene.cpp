@@ -5,6 +5,7 @@
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
 #include <vtkCubeSource.h>
+#include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkLookupTable.h>
 #include <vtkOutlineSource.h>
@@ -233,6 +234,7 @@ struct Scene::Impl {
   Ptr<vtkLookupTable> chainLut = Ptr<vtkLookupTable>::New();
   Ptr<vtkLookupTable> sphereLut = Ptr<vtkLookupTable>::New();
   Ptr<vtkScalarBarActor> scalarBar = Ptr<vtkScalarBarActor>::New();
+  Ptr<vtkDoubleArray> tickValues = Ptr<vtkDoubleArray>::New();
   std::array<Rgb8, kTable> table{};
 
   Impl();
@@ -330,6 +332,10 @@ Scene::Impl::Impl() {
   }
   scalarBar->GetTitleTextProperty()->BoldOn();
   scalarBar->GetLabelTextProperty()->BoldOff();
+  // The scene can pass behind the bar (the box's edges did, through the tick labels): the labels get a
+  // backing of the background's colour so they stay readable whatever the camera shows behind them.
+  scalarBar->GetLabelTextProperty()->SetBackgroundColor(kBackgroundBottom.data());
+  scalarBar->GetLabelTextProperty()->SetBackgroundOpacity(0.85);
 
   renderer->AddActor(wallActor);
   renderer->AddActor(edgeActor);
@@ -561,6 +567,10 @@ void Scene::Impl::updateScalarBar() {
   vtkLookupTable* lut = chains ? chainLut : sphereLut;
   lut->SetTableRange(0.0, top / unit);
   scalarBar->SetLookupTable(lut);
+  tickValues->Reset();
+  for (double t : scalarBarTicks(top / unit)) tickValues->InsertNextValue(t);
+  scalarBar->SetCustomLabels(tickValues);
+  scalarBar->UseCustomLabelsOn();
   scalarBar->SetTitle(title.c_str());
   scalarBar->SetVisibility(options.showScalarBar && (chains || spheres));
 }

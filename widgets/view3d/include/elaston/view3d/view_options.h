@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "elaston/observables.h"
 #include "elaston/types.h"
@@ -77,5 +78,10 @@ std::array<double, 3> energyColor(double t);
 /// The region of the image the scalar bar occupies (normalised viewport coordinates, origin at the
 /// bottom left): x0, y0, x1, y1. The bar's colour strip lies inside it.
 std::array<double, 4> scalarBarRegion();
+
+/// The scalar bar's tick values for a colour range [0, top]: 0 and round multiples (1, 2, 2.5 or 5 times
+/// a power of ten) up to top, 4 to 6 of them, so that a figure reads 0, 2, 4, 6, 8 and not 0, 2, 4.01,
+/// 6.01, 8.02. {0} when top is not a positive finite number.
+std::vector<double> scalarBarTicks(double top);
 
 }  // namespace elaston::view3d
