@@ -248,7 +248,7 @@ FigureSeries curve(const std::string& name, double lo, double hi, bool logX, Pdf
 
 struct Laws {
   bool beOk = false, mbOk = false;
-  double beta = kNaN, mu = kNaN, mbBeta = kNaN;
+  double beta = kNaN, betaError = kNaN, mu = kNaN, mbBeta = kNaN;
   std::string beLabel, mbLabel;
 };
 Laws lawsOf(const stats::ModelComparison& ml) {
@@ -257,14 +257,15 @@ Laws lawsOf(const stats::ModelComparison& ml) {
   if (b.ok && std::isfinite(b.beta) && b.beta > 0 && std::isfinite(b.mu) && b.mu <= 0) {
     L.beOk = true;
     L.beta = b.beta;
+    L.betaError = b.betaError;
     L.mu = b.mu;
-    L.beLabel =
-        "BE fit: beta = " + brief(b.beta) + ", mu = " + brief(b.mu) + (b.atBoundary ? " (at bound 0-)" : "");
+    L.beLabel = "BE fit: beta = " + withError(b.beta, b.betaError) + ", mu = " + figureNumber(b.mu) +
+                (b.atBoundary ? " (at bound 0-)" : "");
   }
   if (ml.maxwellBoltzmann.ok) {
     L.mbOk = true;
     L.mbBeta = ml.maxwellBoltzmann.beta;
-    L.mbLabel = "MB fit: beta = " + brief(L.mbBeta);
+    L.mbLabel = "MB fit: beta = " + withError(L.mbBeta, ml.maxwellBoltzmann.betaError);
   }
   return L;
 }
@@ -358,7 +359,7 @@ std::vector<NamedFigure> studyFigures(const Experiment& e, const StudyAnalysis& 
   if (P.empty()) return v;
   const std::size_t top = P.size() - 1;
   const std::string label =
-      ", p = " + brief(P[top].pressure) + " (" + std::to_string(P[top].samples) + " samples)";
+      ", p = " + figureNumber(P[top].pressure) + " (" + std::to_string(P[top].samples) + " samples)";
   v = forceAndEnergyFigures(a.extras[top].energies, a.extras[top].forces, P[top].pooled.ml, a.kn, label, w,
                             h);
 
@@ -379,14 +380,14 @@ std::vector<NamedFigure> studyFigures(const Experiment& e, const StudyAnalysis& 
       const auto& x = a.extras[idx[j]];
       if (x.energies.size() < 2) continue;
       f.spec.series.push_back(
-          histogramSeries(x.energies, true, "p = " + brief(P[idx[j]].pressure), colors[j]));
+          histogramSeries(x.energies, true, "p = " + figureNumber(P[idx[j]].pressure), colors[j]));
       const Laws L = lawsOf(P[idx[j]].pooled.ml);
       if (L.beOk) {
         const stats::BoseEinsteinEnergy law(L.beta, L.mu);
         const auto [mn, mx] = std::minmax_element(x.energies.begin(), x.energies.end());
         f.spec.series.push_back(curve(
-            "BE, p = " + brief(P[idx[j]].pressure) + ": beta = " + brief(L.beta), std::max(*mn, *mx * 1e-6),
-            *mx, true, [&](double q) { return law.pdf(q); }, colors[j]));
+            "BE, p = " + figureNumber(P[idx[j]].pressure) + ": beta = " + withError(L.beta, L.betaError),
+            std::max(*mn, *mx * 1e-6), *mx, true, [&](double q) { return law.pdf(q); }, colors[j]));
       }
     }
     v.push_back(f);
@@ -438,7 +439,8 @@ std::vector<NamedFigure> studyFigures(const Experiment& e, const StudyAnalysis& 
     const auto& L = a.ensemble.meanEnergyVsInverseBeta;
     if (L.ok && !pts.x.empty()) {
       const auto [mn, mx] = std::minmax_element(pts.x.begin(), pts.x.end());
-      FigureSeries line{"fit: <E> = " + brief(L.slope) + " / beta + " + brief(L.intercept),
+      FigureSeries line{"fit: <E> = (" + withError(L.slope, L.slopeError) + ") / beta + " +
+                            withError(L.intercept, L.interceptError),
                         FigureSeries::Style::Line,
                         {},
                         {},
