@@ -439,7 +439,8 @@ std::vector<NamedFigure> studyFigures(const Experiment& e, const StudyAnalysis& 
     const auto& L = a.ensemble.meanEnergyVsInverseBeta;
     if (L.ok && !pts.x.empty()) {
       const auto [mn, mx] = std::minmax_element(pts.x.begin(), pts.x.end());
-      FigureSeries line{"fit: <E> = (" + withError(L.slope, L.slopeError) + ") / beta + " +
+      const std::string slope = withError(L.slope, L.slopeError);
+      FigureSeries line{"fit: <E> = " + (slope.front() == '(' ? slope : "(" + slope + ")") + " / beta + " +
                             withError(L.intercept, L.interceptError),
                         FigureSeries::Style::Line,
                         {},

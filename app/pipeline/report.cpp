@@ -28,9 +28,15 @@ std::string esc(const std::string& s) {
   }
   return r;
 }
+// A value with its standard error as a paper gives it (the error to two significant digits, the value
+// to the same place: withError); a value without a usable error keeps brief's six digits.
 std::string pm(double v, double e) {
   if (!std::isfinite(v)) return "&ndash;";
-  return brief(v) + (std::isfinite(e) ? " &plusmn; " + brief(e) : "");
+  if (!(std::isfinite(e) && e > 0)) return brief(v);
+  std::string s = withError(v, e);
+  const std::string plusMinus = "\u00b1";
+  if (const auto at = s.find(plusMinus); at != std::string::npos) s.replace(at, plusMinus.size(), "&plusmn;");
+  return s;
 }
 }  // namespace
 
@@ -216,9 +222,11 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
   // Ensemble
   h += "<h2>Ensemble: beta against W, &lt;E&gt; against 1/beta</h2>\n";
   const auto& L = a.ensemble.meanEnergyVsInverseBeta;
+  // One pair of parentheses around each term ("(1.2 &plusmn; 0.3)e-04" brings its own).
+  auto term = [](const std::string& t) { return t.front() == '(' ? t : "(" + t + ")"; };
   if (L.ok)
-    h += "<p>&lt;E&gt; = (" + pm(L.slope, L.slopeError) + ") / beta + (" + pm(L.intercept, L.interceptError) +
-         "), R<sup>2</sup> = " + brief(L.rSquared) +
+    h += "<p>&lt;E&gt; = " + term(pm(L.slope, L.slopeError)) + " / beta + " +
+         term(pm(L.intercept, L.interceptError)) + ", R<sup>2</sup> = " + brief(L.rSquared) +
          ". Under BE the slope is (3/2) Li<sub>5/2</sub>(z)/Li<sub>3/2</sub>(z): 0.770 at mu = 0&minus;, 1.5 "
          "in "
          "the MB limit, and constant only if beta mu is.</p>\n";
