@@ -16,6 +16,9 @@
 //     that the state is a saddle, not a minimum (the lowest eigenvalue is at most that): a Newton-type
 //     solver has no minimum to converge to there, the packing must rearrange. The Hessian is checked
 //     against finite differences of the forces on every state probed (printed).
+//  4. the straight FIRE run (the reference protocol) and a straight run with strong viscous damping
+//     (zeta 0.5), which stops near the thinned lattice instead of collapsing; that stop is probed and then
+//     continued to 100x tighter tolerances: does it stay (a minimum) or collapse (a saddle)?
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -234,9 +237,10 @@ double worstHessianError = 0;
 
 void printRow(const char* what, const RunResult& r, const bench::FinalState& f, const Probe& pr) {
   worstHessianError = std::max(worstHessianError, pr.hessianError);
-  std::printf("  %-22s %8lld %7.2f %9.2e %7.4f %6.3f %6.3f %6.3f %10.3g %5d %8.1e\n", what,
-              static_cast<long long>(r.steps), r.wallSeconds, r.final.unbalancedForce, f.phi, f.z, f.energy,
-              f.cvForce, pr.minRayleigh, pr.firstNegative, pr.hessianError);
+  std::printf("  %-22s %8lld%c %7.2f %9.2e %7.4f %6.3f %6.3f %6.3f %10.3g %5d %8.1e\n", what,
+              static_cast<long long>(r.steps), r.status == RunStatus::StepLimit ? '*' : ' ', r.wallSeconds,
+              r.final.unbalancedForce, f.phi, f.z, f.energy, f.cvForce, pr.minRayleigh, pr.firstNegative,
+              pr.hessianError);
 }
 
 }  // namespace
@@ -286,7 +290,8 @@ int main(int argc, char** argv) {
       "   (negative: the state is a saddle of U + pV), at CG iteration 'it'; hessErr: finite-difference "
       "check\n",
       target, stages, cgIterations);
-  std::printf("  %-22s %8s %7s %9s %7s %6s %6s %6s %10s %5s %8s\n", "state / method", "steps", "seconds",
+  std::printf("   steps*: stopped at the step limit, not converged\n");
+  std::printf("  %-22s %8s  %7s %9s %7s %6s %6s %6s %10s %5s %8s\n", "state / method", "steps", "seconds",
               "unbal", "phi", "z", "E*", "cv(f)", "minK", "it", "hessErr");
   for (int seed = 1; seed <= seeds; ++seed) {
     // N ~ 1000 (edge 10); the smoke run's edge 5.
@@ -339,6 +344,29 @@ int main(int argc, char** argv) {
       Simulation straight(sample, d, static_cast<std::uint64_t>(seed));
       const RunResult r = straight.relax();
       printRow("straight fire (ref)", r, bench::finalState(straight, p), probe(straight, cgIterations));
+    }
+    {
+      // Strong viscous damping straight to the target stops near the thinned lattice (phi ~0.538, z ~7.2)
+      // instead of collapsing to phi ~0.58. Is that stop a minimum of U + pV (then "static equilibrium"
+      // admits two very different packings, and the protocol chooses) or a saddle the collapse leaves?
+      // The probe, and the same run continued to 100x tighter tolerances, tell.
+      SimulationConfig d;
+      d.walls.setHydrostatic(p);
+      d.tolerances.maxSteps = maxSteps;
+      d.relaxation.method = Relaxation::Viscous;
+      d.relaxation.viscousZeta = 0.5;
+      d.tolerances.maxSteps = std::min<std::int64_t>(maxSteps, 300000);  // each part; it creeps, see docs
+      Simulation lattice(sample, d, static_cast<std::uint64_t>(seed));
+      RunResult r = lattice.relax();
+      printRow("straight viscous 0.5", r, bench::finalState(lattice, p), probe(lattice, cgIterations));
+      State st = lattice.saveState();
+      st.config.tolerances.unbalancedForce *= 0.01;
+      st.config.tolerances.kineticRatio *= 0.01;
+      st.config.tolerances.wallStress *= 0.01;
+      st.config.tolerances.maxSteps = lattice.state().step + d.tolerances.maxSteps;
+      lattice.restoreState(st);
+      r = lattice.relax();
+      printRow("  continued, tol / 100", r, bench::finalState(lattice, p), probe(lattice, cgIterations));
     }
   }
   // The probe is only as good as its Hessian: fail (the smoke test runs this) if it disagrees with the
