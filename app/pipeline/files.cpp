@@ -191,13 +191,15 @@ std::string figureNumber(double x) {
 std::string withError(double value, double error) {
   if (!std::isfinite(value) || !std::isfinite(error) || !(error > 0)) return figureNumber(value);
   const int last = static_cast<int>(std::floor(std::log10(error))) - 1;  // place of the last digit kept
-  const double a = std::abs(value);
+  // The larger of |value| and error sets the notation and the exponent (an error far above the value
+  // must not blow up the mantissas).
+  const double a = std::max(std::abs(value), error);
   char b[64];
-  if (last >= -6 && last <= 3 && (a == 0 || (a >= 1e-3 && a < 1e6))) {
+  if (last >= -6 && last <= 3 && a >= 1e-3 && a < 1e6) {
     const int decimals = std::max(0, -last);
     std::snprintf(b, sizeof b, "%.*f \u00b1 %.*f", decimals, value, decimals, error);
   } else {
-    const int k = a > 0 ? static_cast<int>(std::floor(std::log10(a))) : last + 1;
+    const int k = static_cast<int>(std::floor(std::log10(a)));
     const double scale = std::pow(10.0, k);
     const int decimals = std::max(0, k - last);
     std::snprintf(b, sizeof b, "(%.*f \u00b1 %.*f)e%+03d", decimals, value / scale, decimals, error / scale,

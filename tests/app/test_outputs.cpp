@@ -113,6 +113,10 @@ TEST(FigureText, NumbersAndValuesWithErrorsReadLikeAPaper) {
   EXPECT_EQ(withError(-5.8e-4, 2.8e-4), "(-5.8 \u00b1 2.8)e-04");
   EXPECT_EQ(withError(1.5e-7, 3e-9), "(1.500 \u00b1 0.030)e-07");
   EXPECT_EQ(withError(2.0e7, 3.3e5), "(2.000 \u00b1 0.033)e+07");
+  // An error far above the value sets the scale.
+  EXPECT_EQ(withError(1e-10, 1.0), "0.0 \u00b1 1.0");
+  EXPECT_EQ(withError(2e-12, 3e-8), "(0.0 \u00b1 3.0)e-08");
+  EXPECT_EQ(withError(0.0, 0.25), "0.00 \u00b1 0.25");
   // No usable error: the value alone.
   EXPECT_EQ(withError(81.5566, std::nan("")), "81.6");
   EXPECT_EQ(withError(81.5566, 0), "81.6");
