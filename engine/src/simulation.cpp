@@ -72,7 +72,21 @@ double Simulation::automaticTimeStep(const SimulationConfig& c, double minMass, 
   // spheres) lowers the stability limit of the explicit scheme by sqrt(1 + zeta^2) - zeta.
   const double k = std::max(c.material.kn, c.material.wallKn);
   const double zeta = gn / (2 * std::sqrt(0.5 * minMass * k));
-  return c.integration.dtFactor * std::sqrt(minMass / k) * (std::sqrt(1 + zeta * zeta) - zeta);
+  const double spring = c.integration.dtFactor * std::sqrt(minMass / k) * (std::sqrt(1 + zeta * zeta) - zeta);
+  const double g =
+      gn + (c.material.mu > 0 ? c.material.gtOverGn * gn : 0.0);  // tangential dashpot: friction only
+  return std::min(spring, dampingStepLimit(minMass, g));
+}
+
+double Simulation::dampingStepLimit(double minMass, double g) {
+  // The dashpots of a sphere with 12 contacts damp its velocity at a rate of at most 8 g / m (the
+  // Gershgorin bound of the damping matrix, as 8 k / m bounds omega_max^2 for the springs). The explicit
+  // step applies that damping with velocities predicted over the step; beyond rate * dt = 1 it overshoots
+  // (the velocity reverses within a step) and the scheme gains energy. Measured (1072 spheres, FIRE at
+  // p R/Kn = 1e-3): gn = 50 ran clean up to 1.3e-3 and gained 11% of the work done at 2.0e-3, gn = 100
+  // clean at 7.3e-4 and 2% over at 9.1e-4; the bound gives 1.3e-3 and 6.5e-4. The letter's gn = 16 is
+  // far below it (4.1e-3 against FIRE's largest step 2.8e-3).
+  return g > 0 ? minMass / (8 * g) : INFINITY;
 }
 
 double Simulation::automaticStep_() const {
@@ -188,6 +202,7 @@ void Simulation::restoreDerived_() {
   cp.kt = m.ktOverKn * m.kn;
   cp.gt = m.gtOverGn * cp.gn;
   s_.dt0 = s_.config.integration.dt > 0 ? s_.config.integration.dt : automaticStep_();
+  impl_->dtDampingLimit = dampingStepLimit(impl_->minMass, cp.gn + (m.mu > 0 ? cp.gt : 0.0));
   impl_->viscousC = 2 * s_.config.relaxation.viscousZeta * std::sqrt(cp.kn / impl_->meanMass);
 }
 
@@ -643,7 +658,8 @@ void Simulation::fireUpdate_(double power, double f2, double v2, double t2s, dou
         after += 0.5 * s_.walls.mass[w] * V * V;
       }
     if (++fs.positiveSteps > (fire2 ? rp.fire2Delay : rp.fireNMin)) {
-      s_.dt = std::min(s_.dt * rp.fireFInc, (fire2 ? rp.fire2DtMaxFactor : rp.fireDtMaxFactor) * s_.dt0);
+      s_.dt = std::min({s_.dt * rp.fireFInc, (fire2 ? rp.fire2DtMaxFactor : rp.fireDtMaxFactor) * s_.dt0,
+                        std::max(I.dtDampingLimit, s_.dt0)});
       fs.alpha *= rp.fireFAlpha;
     }
   } else {

@@ -38,7 +38,8 @@ inline double sphereMass(double r, double rho = 1.0) {
 }
 
 /// The documented automatic time step (params.h): dtFactor sqrt(m_min / k_max) (sqrt(1 + zeta^2) - zeta),
-/// zeta = gn / (2 sqrt(m_eff k_max)) the dashpot's damping ratio for two of the lightest spheres.
+/// zeta = gn / (2 sqrt(m_eff k_max)) the dashpot's damping ratio for two of the lightest spheres, capped
+/// by the dashpots' step limit m_min / (8 g).
 inline double automaticDt(const SimulationConfig& c, double minMass) {
   const double k = std::max(c.material.kn, c.material.wallKn);
   double gn = c.material.gn;
@@ -47,7 +48,10 @@ inline double automaticDt(const SimulationConfig& c, double minMass) {
     gn = 2 * std::sqrt(0.5 * minMass * c.material.kn) * (-le) / std::sqrt(M_PI * M_PI + le * le);
   }
   const double zeta = gn / (2 * std::sqrt(0.5 * minMass * k));
-  return c.integration.dtFactor * std::sqrt(minMass / k) * (std::sqrt(1 + zeta * zeta) - zeta);
+  const double spring = c.integration.dtFactor * std::sqrt(minMass / k) * (std::sqrt(1 + zeta * zeta) - zeta);
+  // ... and at most the dashpots' limit m_min / (8 g) (g = gn, plus gt when friction is on).
+  const double g = gn + (c.material.mu > 0 ? c.material.gtOverGn * gn : 0.0);
+  return g > 0 ? std::min(spring, minMass / (8 * g)) : spring;
 }
 
 /// FNV-1a over the bit patterns of doubles, byte order fixed (least significant byte first), so that

@@ -53,6 +53,45 @@ TEST(HardCases, AutomaticTimeStepIsTheDocumentedDampingAwareFormula) {
   EXPECT_NEAR(Simulation(test::hcpCube(4, 1.0, 1), cfg).state().dt0, 0.15 * std::sqrt(m / 1e4), 1e-15);
   cfg.integration.dt = 2e-4;
   EXPECT_EQ(Simulation(test::hcpCube(4, 1.0, 1), cfg).state().dt0, 2e-4);
+  // Strong dashpots: the spring formula at dtFactor 0.5 exceeds the dashpots' limit m / (8 gn), which
+  // then sets the step.
+  cfg.integration.dt = 0;
+  cfg.integration.dtFactor = 0.5;
+  cfg.material.gn = 200;
+  const double dt = Simulation(test::hcpCube(4, 1.0, 1), cfg).state().dt0;
+  EXPECT_DOUBLE_EQ(dt, Simulation::dampingStepLimit(m, 200));
+  EXPECT_DOUBLE_EQ(dt, m / 1600);
+  EXPECT_DOUBLE_EQ(dt, test::automaticDt(cfg, m));
+}
+
+// Proves: strong contact dashpots (restitution 0.1, gn ~ 61, four times the letter's) relax with FIRE
+// without the scheme gaining energy. FIRE grows dt to 3 dt0; with such dashpots that overshoots (the
+// velocity of a sphere on many contacts reverses within a step) and the run was stopped as a blow-up
+// ("energy rose by 11% above the work done") before FIRE's growth was capped at dampingStepLimit. Now it
+// converges, the books close within 1% and dt never exceeds the limit.
+TEST(HardCases, StrongDashpotsRelaxWithFireWithoutGainingEnergy) {
+  SimulationConfig cfg;
+  cfg.material.restitution = 0.1;
+  const double p = 1e-3 * cfg.material.kn / 0.5;
+  cfg.walls.setHydrostatic(p);
+  Simulation sim(test::hcpCube(8, 0.8, 1), cfg);
+  const double m = test::sphereMass(0.5);
+  const double le = std::log(0.1);
+  const double gn = 2 * std::sqrt(0.5 * m * cfg.material.kn) * (-le) / std::sqrt(M_PI * M_PI + le * le);
+  const double limit = Simulation::dampingStepLimit(m, gn);
+  ASSERT_LT(limit, cfg.relaxation.fireDtMaxFactor * sim.state().dt0) << "the case must hit the cap";
+  double largest = 0;
+  const RunResult r = sim.relax([&](const Observables&) {
+    largest = std::max(largest, sim.state().dt);
+    return true;
+  });
+  report("strongDashpots.steps", static_cast<double>(r.steps));
+  report("strongDashpots.largestDtOverLimit", largest / limit);
+  report("strongDashpots.relativeImbalance", r.final.energy.relativeImbalance());
+  ASSERT_EQ(r.status, RunStatus::Converged) << r.message;
+  EXPECT_LE(largest, limit * (1 + 1e-12));
+  EXPECT_LT(std::abs(r.final.energy.relativeImbalance()), 0.01);
+  EXPECT_NEAR(r.final.meanStress, p, 0.01 * p);
 }
 
 // Proves: from p R / Kn = 5e-7 to 5e-2 (p = 1e-2 ... 1e3 at Kn = 1e4, L = 5) a relaxation ends cleanly:

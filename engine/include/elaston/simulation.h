@@ -90,8 +90,13 @@ class Simulation {
   /// A 64-bit hash of positions, velocities, walls and time (determinism tests).
   std::uint64_t stateHash() const;
 
-  /// dt = dtFactor sqrt(m_min / k_max) (sqrt(1 + zeta^2) - zeta), zeta the damping ratio of gn.
+  /// dt = dtFactor sqrt(m_min / k_max) (sqrt(1 + zeta^2) - zeta), zeta the damping ratio of gn, and at
+  /// most dampingStepLimit(m_min, gn + gt).
   static double automaticTimeStep(const SimulationConfig& c, double minMass, double gn);
+  /// The largest step the contact dashpots allow: m_min / (8 g) for a dashpot g per contact (infinite
+  /// for g = 0). It caps the automatic step and FIRE's growth of dt (a fixed integration.dt is the
+  /// user's: FIRE then grows no further than the larger of that dt and this limit).
+  static double dampingStepLimit(double minMass, double g);
 
  private:
   struct Impl;
