@@ -237,7 +237,7 @@ const std::vector<Field>& registry() {
     f.push_back(EL_INT("tolerances.maxSteps", config.tolerances.maxSteps, "[1, 1e15]",
                        "step limit (the run is then reported as not converged)"));
     // integration
-    f.push_back(EL_NUM("integration.dtFactor", config.integration.dtFactor, "(0, 0.7]",
+    f.push_back(EL_NUM("integration.dtFactor", config.integration.dtFactor, "(0, 0.5]",
                        "time step = dtFactor * critical step (lightest sphere, stiffest contact)"));
     f.push_back(EL_NUM("integration.dt", config.integration.dt, "[0, inf)", "fixed time step if > 0"));
     f.push_back(

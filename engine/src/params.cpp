@@ -77,7 +77,7 @@ void Tolerances::validate() const {
 }
 
 void IntegrationParams::validate() const {
-  requireRange("integration.dtFactor", dtFactor, 0, Bound::Open, 0.7, Bound::Closed);
+  requireRange("integration.dtFactor", dtFactor, 0, Bound::Open, 0.5, Bound::Closed);
   requireNonNegative("integration.dt", dt);
   requireRange("integration.skin", skin, 0, Bound::Open, 2, Bound::Closed);
   requireRange("integration.lanes", lanes, 1, Bound::Closed, 64, Bound::Closed);

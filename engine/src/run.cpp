@@ -236,7 +236,7 @@ void Simulation::setKn(double kn) {
   // The automatic step follows Kn at once; FIRE keeps its current multiple of the base step.
   const RelaxationParams& rp = s_.config.relaxation;
   const double dtMax = rp.method == Relaxation::Fire2 ? rp.fire2DtMaxFactor : rp.fireDtMaxFactor;
-  s_.dt = std::min({s_.dt0 * dtRatio, dtMax * s_.dt0, std::max(impl_->dtDampingLimit, s_.dt0)});
+  s_.dt = std::min({s_.dt0 * dtRatio, dtMax * s_.dt0, std::max(impl_->dtGrowthLimit, s_.dt0)});
   if (rp.method != Relaxation::Fire && rp.method != Relaxation::Fire2) s_.dt = s_.dt0;
   computeForces_(false);
   s_.ledger.injected += elasticEnergy_() - before;

@@ -51,9 +51,9 @@ struct Simulation::Impl {
   std::vector<Vec3> vp;  // predicted full-step velocities for the dashpots (per step)
   std::array<double, 6> wallVp{};
   double meanMass = 0, minMass = 0, viscousC = 0, skinAbs = 0;
-  // Largest step the contact dashpots allow (Simulation::dampingStepLimit): caps the automatic step and
-  // FIRE's growth of dt. Infinite without dashpots.
-  double dtDampingLimit = 0;
+  // Largest step FIRE may grow dt to: half the spring scale (Simulation::springStepScale) and at most
+  // the dashpots' limit (Simulation::dampingStepLimit). A larger fixed or automatic dt0 is kept as is.
+  double dtGrowthLimit = 0;
 };
 
 }  // namespace elaston

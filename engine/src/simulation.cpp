@@ -68,14 +68,17 @@ std::uint64_t fnv(std::uint64_t h, const void* p, std::size_t n) {
 }  // namespace
 
 double Simulation::automaticTimeStep(const SimulationConfig& c, double minMass, double gn) {
+  const double g =
+      gn + (c.material.mu > 0 ? c.material.gtOverGn * gn : 0.0);  // tangential dashpot: friction only
+  return std::min(c.integration.dtFactor * springStepScale(c, minMass, gn), dampingStepLimit(minMass, g));
+}
+
+double Simulation::springStepScale(const SimulationConfig& c, double minMass, double gn) {
   // Lightest sphere on the stiffest contact; a dashpot of damping ratio zeta (for two of the lightest
   // spheres) lowers the stability limit of the explicit scheme by sqrt(1 + zeta^2) - zeta.
   const double k = std::max(c.material.kn, c.material.wallKn);
   const double zeta = gn / (2 * std::sqrt(0.5 * minMass * k));
-  const double spring = c.integration.dtFactor * std::sqrt(minMass / k) * (std::sqrt(1 + zeta * zeta) - zeta);
-  const double g =
-      gn + (c.material.mu > 0 ? c.material.gtOverGn * gn : 0.0);  // tangential dashpot: friction only
-  return std::min(spring, dampingStepLimit(minMass, g));
+  return std::sqrt(minMass / k) * (std::sqrt(1 + zeta * zeta) - zeta);
 }
 
 double Simulation::dampingStepLimit(double minMass, double g) {
@@ -90,7 +93,32 @@ double Simulation::dampingStepLimit(double minMass, double g) {
 }
 
 double Simulation::automaticStep_() const {
-  return automaticTimeStep(s_.config, impl_->minMass, impl_->cp.gn);
+  return std::min(automaticTimeStep(s_.config, impl_->minMass, impl_->cp.gn),
+                  s_.config.integration.dtFactor * wallStepScale_());
+}
+
+// The stress-controlled walls' counterpart of springStepScale: a wall of mass M on at most n contacts
+// (the densest packing of the smallest spheres on its face, n = A / (2 sqrt(3) R_min^2)) oscillates at
+// omega^2 = n k_w / M, damped by its n dashpots and its own damping. Scaled like the spheres' (whose
+// fastest mode has omega^2 <~ 8 k / m), the default wall (a monolayer of mean spheres) gives 2.3
+// sqrt(m / k_w) against the spheres' 0.86 sqrt(m / k): it binds only for walls below ~0.14 of that
+// mass, which were stopped as blow-ups before (walls.massFactor 0.01: "energy rose" at step 50).
+double Simulation::wallStepScale_() const {
+  if (s_.config.walls.mode != WallMode::StressControlled) return INFINITY;
+  double rMin = INFINITY;
+  for (double r : s_.radius) rMin = std::min(rMin, r);
+  const double kw = impl_->cp.kw, gn = impl_->cp.gn;
+  double scale = INFINITY;
+  for (int w = 0; w < 6; ++w) {
+    const int a = wallAxis(w);
+    const double M = s_.walls.mass[w];
+    const double n = std::max(faceArea_(a) / (2 * std::sqrt(3.0) * rMin * rMin), 1.0);
+    const double cw = s_.config.walls.damping + s_.config.walls.dampingRatio * 2 * std::sqrt(M * kw);
+    const double zeta = (n * gn + cw) / (2 * std::sqrt(n * kw * M));
+    // sqrt(8) / omega: the same margin as the spheres' scale, whose omega_max^2 is <~ 8 k / m.
+    scale = std::min(scale, std::sqrt(8 * M / (n * kw)) * (std::sqrt(1 + zeta * zeta) - zeta));
+  }
+  return scale;
 }
 
 Simulation::Simulation(const Sample& sample, const SimulationConfig& config, std::uint64_t sampleSeed)
@@ -202,7 +230,11 @@ void Simulation::restoreDerived_() {
   cp.kt = m.ktOverKn * m.kn;
   cp.gt = m.gtOverGn * cp.gn;
   s_.dt0 = s_.config.integration.dt > 0 ? s_.config.integration.dt : automaticStep_();
-  impl_->dtDampingLimit = dampingStepLimit(impl_->minMass, cp.gn + (m.mu > 0 ? cp.gt : 0.0));
+  // FIRE grows dt up to fireDtMaxFactor dt0, but never past half the spring scale (the velocity Verlet
+  // limit is ~0.7 of it: 4.7 dt0 at dtFactor 0.15) nor the dashpots' limit, whatever dtFactor is.
+  impl_->dtGrowthLimit =
+      std::min({0.5 * springStepScale(s_.config, impl_->minMass, cp.gn), 0.5 * wallStepScale_(),
+                dampingStepLimit(impl_->minMass, cp.gn + (m.mu > 0 ? cp.gt : 0.0))});
   impl_->viscousC = 2 * s_.config.relaxation.viscousZeta * std::sqrt(cp.kn / impl_->meanMass);
 }
 
@@ -659,7 +691,7 @@ void Simulation::fireUpdate_(double power, double f2, double v2, double t2s, dou
       }
     if (++fs.positiveSteps > (fire2 ? rp.fire2Delay : rp.fireNMin)) {
       s_.dt = std::min({s_.dt * rp.fireFInc, (fire2 ? rp.fire2DtMaxFactor : rp.fireDtMaxFactor) * s_.dt0,
-                        std::max(I.dtDampingLimit, s_.dt0)});
+                        std::max(I.dtGrowthLimit, s_.dt0)});
       fs.alpha *= rp.fireFAlpha;
     }
   } else {

@@ -64,6 +64,31 @@ TEST(HardCases, AutomaticTimeStepIsTheDocumentedDampingAwareFormula) {
   EXPECT_DOUBLE_EQ(dt, test::automaticDt(cfg, m));
 }
 
+// Proves: light walls (walls.massFactor 0.01: a wall of ~1.5 spheres' mass on ~50 contacts) relax cleanly
+// with the automatic step, which follows the walls' own frequency (omega^2 = n k_w / M) when they are
+// faster than the spheres: the step is below the spheres' formula, the run converges with the books
+// closed within 1% and the mean stress at the pressure. Before, the step ignored the walls and the run
+// stopped as a blow-up at step 50 ("energy rose by 15 above the work done, 32").
+TEST(HardCases, LightWallsSetTheAutomaticStep) {
+  SimulationConfig cfg;
+  cfg.walls.massFactor = 0.01;
+  const double p = 1e-3 * cfg.material.kn / 0.5;
+  cfg.walls.setHydrostatic(p);
+  Simulation sim(test::hcpCube(6, 0.8, 3), cfg);
+  EXPECT_LT(sim.state().dt0, 0.5 * test::automaticDt(cfg, test::sphereMass(0.5)));
+  const RunResult r = sim.relax();
+  report("lightWalls.steps", static_cast<double>(r.steps));
+  report("lightWalls.dt0", sim.state().dt0);
+  report("lightWalls.relativeImbalance", r.final.energy.relativeImbalance());
+  ASSERT_EQ(r.status, RunStatus::Converged) << r.message;
+  EXPECT_LT(std::abs(r.final.energy.relativeImbalance()), 0.01);
+  EXPECT_NEAR(r.final.meanStress, p, 0.01 * p);
+  // The default wall (a monolayer of mean spheres) leaves the spheres' formula in charge.
+  cfg.walls.massFactor = 1;
+  EXPECT_DOUBLE_EQ(Simulation(test::hcpCube(6, 0.8, 3), cfg).state().dt0,
+                   test::automaticDt(cfg, test::sphereMass(0.5)));
+}
+
 // Proves: strong contact dashpots (restitution 0.1, gn ~ 61, four times the letter's) relax with FIRE
 // without the scheme gaining energy. FIRE grows dt to 3 dt0; with such dashpots that overshoots (the
 // velocity of a sphere on many contacts reverses within a step) and the run was stopped as a blow-up

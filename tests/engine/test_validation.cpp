@@ -105,10 +105,10 @@ TEST(Validation, BadParametersThrowNamingTheParameter) {
   } catch (const InvalidParameter& e) {
     EXPECT_STREQ(e.what(), "material.kn = -1 is out of range: accepted (0, inf)");
   }
-  // dtFactor: the accepted range is (0, 0.7].
+  // dtFactor: the accepted range is (0, 0.5] (0.7 is velocity Verlet's edge of stability).
   cfg = SimulationConfig{};
-  cfg.integration.dtFactor = 0.71;
-  EXPECT_TRUE(throwsNaming([&] { construct(cfg); }, "(0, 0.7]"));
+  cfg.integration.dtFactor = 0.51;
+  EXPECT_TRUE(throwsNaming([&] { construct(cfg); }, "(0, 0.5]"));
 }
 
 // Proves: bad samples and bad live changes are rejected the same way: no sphere, radii that do not

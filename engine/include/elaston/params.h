@@ -100,10 +100,12 @@ struct IntegrationParams {
   /// dt = dtFactor sqrt(m_min / k_max) (sqrt(1 + zeta^2) - zeta) unless dt > 0 is given, zeta the
   /// dashpot's damping ratio for two of the lightest spheres. With the letter's Kn = 1e4, Gn = 16 and
   /// m = pi/6 (zeta = 0.156) this gives 9.3e-4 at 0.15 (the letter used 1e-3). Velocity Verlet is
-  /// stable for omega_max dt < 2; a sphere with 12 contacts has omega_max^2 <~ 8 k / m: limit ~0.7.
+  /// stable for omega_max dt < 2; a sphere with 12 contacts has omega_max^2 <~ 8 k / m: limit ~0.7
+  /// (measured: FIRE blows up at 4.7 dt0 = 0.70), and at 0.7 the energy books are already off by 10%,
+  /// hence the accepted range (0, 0.5]. FIRE grows dt to at most 0.5 of the scale whatever dtFactor is.
   /// The automatic step is also at most m_min / (8 g) (Simulation::dampingStepLimit), which caps FIRE's
   /// growth of dt as well: beyond it strong dashpots make the explicit step gain energy.
-  double dtFactor = 0.15;  ///< (0, 0.7]
+  double dtFactor = 0.15;  ///< (0, 0.5]
   double dt = 0.0;         ///< fixed time step if > 0
   double skin = 0.1;       ///< Verlet skin in mean diameters, (0, 2]
   /// Number of lanes the force loop is split into. The result depends on lanes (a fixed parameter of a

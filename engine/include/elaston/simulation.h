@@ -97,6 +97,9 @@ class Simulation {
   /// for g = 0). It caps the automatic step and FIRE's growth of dt (a fixed integration.dt is the
   /// user's: FIRE then grows no further than the larger of that dt and this limit).
   static double dampingStepLimit(double minMass, double g);
+  /// sqrt(m_min / k_max) (sqrt(1 + zeta^2) - zeta): the automatic step is dtFactor times it; FIRE grows
+  /// dt to at most half of it (velocity Verlet is unstable at ~0.7 of it).
+  static double springStepScale(const SimulationConfig& c, double minMass, double gn);
 
  private:
   struct Impl;
@@ -114,6 +117,7 @@ class Simulation {
   double meanRadius_() const;
   void deriveFromState_();
   double automaticStep_() const;
+  double wallStepScale_() const;
   template <class F>
   void lanes_(F&& task);
   void reduceChunk_(std::int32_t i0, std::int32_t i1, detail::ChunkSums& cs);
