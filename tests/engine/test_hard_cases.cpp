@@ -64,6 +64,30 @@ TEST(HardCases, AutomaticTimeStepIsTheDocumentedDampingAwareFormula) {
   EXPECT_DOUBLE_EQ(dt, test::automaticDt(cfg, m));
 }
 
+// Proves: the whole accepted range of dtFactor works with FIRE (the default method), whose dt grows to
+// 3 dt0: at 0.3 and 0.5 that was 0.9 and 1.5 sqrt(m / k), past velocity Verlet's limit (~0.7), and both
+// runs were stopped as blow-ups at step 50. FIRE's growth now stops at half the spring scale.
+TEST(HardCases, LargeDtFactorsRelaxWithFire) {
+  for (double f : {0.3, 0.5}) {
+    SimulationConfig cfg;
+    cfg.integration.dtFactor = f;
+    const double p = 1e-3 * cfg.material.kn / 0.5;
+    cfg.walls.setHydrostatic(p);
+    Simulation sim(test::hcpCube(6, 0.8, 3), cfg);
+    double largest = 0;
+    const RunResult r = sim.relax([&](const Observables&) {
+      largest = std::max(largest, sim.state().dt);
+      return true;
+    });
+    report("dtFactor" + std::to_string(f) + ".steps", static_cast<double>(r.steps));
+    ASSERT_EQ(r.status, RunStatus::Converged) << "dtFactor " << f << ": " << r.message;
+    EXPECT_LT(std::abs(r.final.energy.relativeImbalance()), 0.03) << f;
+    EXPECT_NEAR(r.final.meanStress, p, 0.01 * p) << f;
+    const double scale = Simulation::springStepScale(cfg, test::sphereMass(0.5), cfg.material.gn);
+    EXPECT_LE(largest, std::max(0.5 * scale, sim.state().dt0) * (1 + 1e-12)) << f;
+  }
+}
+
 // Proves: light walls (walls.massFactor 0.01: a wall of ~1.5 spheres' mass on ~50 contacts) relax cleanly
 // with the automatic step, which follows the walls' own frequency (omega^2 = n k_w / M) when they are
 // faster than the spheres: the step is below the spheres' formula, the run converges with the books
