@@ -1,5 +1,7 @@
 #include "elaston/params.h"
 
+#include <sstream>
+
 #include "validate.h"
 
 namespace elaston {
@@ -94,6 +96,17 @@ void SimulationConfig::validate() const {
   relaxation.validate();
   tolerances.validate();
   integration.validate();
+  // Six stress-controlled walls each carry sigma A, so the sample's weight is balanced by nothing: the
+  // whole assembly falls, and no static equilibrium exists (a run would only reach its step limit).
+  const Vec3& g = integration.gravity;
+  if (walls.mode == WallMode::StressControlled && (g.x != 0 || g.y != 0 || g.z != 0)) {
+    std::ostringstream os;
+    os << "integration.gravity = (" << g.x << ", " << g.y << ", " << g.z
+       << ") with walls.mode = stress-controlled has no static equilibrium (each wall carries sigma x area, "
+          "nothing carries the weight); accepted: gravity (0, 0, 0) with stress-controlled walls, any "
+          "gravity with fixed walls or none";
+    throw InvalidParameter(os.str());
+  }
 }
 
 }  // namespace elaston

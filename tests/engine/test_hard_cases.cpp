@@ -88,6 +88,34 @@ TEST(HardCases, LargeDtFactorsRelaxWithFire) {
   }
 }
 
+// Proves: gravity. With six stress-controlled walls it is refused (each wall carries sigma A and nothing
+// the weight: no static equilibrium; such a run only reached its step limit). In a fixed box the spheres
+// settle: the run converges and the bottom wall carries the sample's weight (Newton's third law through
+// the packing) within 1%, the top wall nothing.
+TEST(HardCases, GravityIsRefusedWithStressControlledWallsAndSettlesInAFixedBox) {
+  SimulationConfig cfg;
+  cfg.integration.gravity = {0, 0, -1};
+  EXPECT_THROW(Simulation(test::hcpCube(6, 0.8, 3), cfg), InvalidParameter);
+  try {
+    Simulation sim(test::hcpCube(6, 0.8, 3), cfg);
+  } catch (const InvalidParameter& e) {
+    EXPECT_NE(std::string(e.what()).find("integration.gravity"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("fixed walls"), std::string::npos) << e.what();
+  }
+  cfg.walls.mode = WallMode::Fixed;
+  const Sample sample = test::hcpCube(6, 0.8, 3);
+  Simulation sim(sample, cfg);
+  const RunResult r = sim.relax();
+  report("gravity.steps", static_cast<double>(r.steps));
+  ASSERT_EQ(r.status, RunStatus::Converged) << r.message;
+  double weight = 0;
+  for (double rad : sample.radii) weight += test::sphereMass(rad);
+  const auto& f = sim.state().walls.force;  // contact force on each wall along +axis; wall 4 is z low
+  report("gravity.bottomOverWeight", -f[4] / weight);
+  EXPECT_NEAR(-f[4], weight, 0.01 * weight);
+  EXPECT_NEAR(f[5], 0.0, 0.01 * weight);
+}
+
 // Proves: light walls (walls.massFactor 0.01: a wall of ~1.5 spheres' mass on ~50 contacts) relax cleanly
 // with the automatic step, which follows the walls' own frequency (omega^2 = n k_w / M) when they are
 // faster than the spheres: the step is below the spheres' formula, the run converges with the books
