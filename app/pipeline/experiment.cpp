@@ -247,7 +247,8 @@ const std::vector<Field>& registry() {
     f.push_back(
         EL_BOOL("integration.sortSpheres", config.integration.sortSpheres, "cell-sort spheres in memory"));
     f.push_back(
-        Field{"integration.gravity", Kind::Vector3, "finite numbers", "gravity vector (none by default)",
+        Field{"integration.gravity", Kind::Vector3, "(0, 0, 0) with the sweep's stress-controlled walls",
+              "gravity vector (none; six stress-controlled walls cannot carry a weight)",
               [](const Experiment& e) {
                 auto& g = e.config.integration.gravity;
                 return QJsonValue(QJsonArray{g.x, g.y, g.z});

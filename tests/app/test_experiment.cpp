@@ -48,13 +48,20 @@ TEST(Experiment, JsonRoundTripKeepsEveryValue) {
   e.stressRatio = {1.0, 0.5, 0.25};
   e.sweep.pressures = {3.0, 7.5};
   e.sweep.seed = 987654321;
-  e.config.integration.gravity = Vec3{0, 0, -9.81};
+  e.config.integration.dt = 2.5e-4;
   const Experiment back = parseExperiment(toJson(e), Experiment{}, "");
   EXPECT_EQ(toJson(back), toJson(e));
   EXPECT_TRUE(differingKeys(back, e).empty());
   EXPECT_EQ(back.config.relaxation.method, Relaxation::Local);
   EXPECT_EQ(back.stressRatio[2], 0.25);
   EXPECT_EQ(back.sweep.seed, 987654321u);
+}
+
+// Gravity with the sweep's stress-controlled walls has no static equilibrium: refused, naming the key.
+TEST(Experiment, GravityWithStressControlledWallsIsRefused) {
+  const std::string m = errorOf(R"({"integration": {"gravity": [0, 0, -9.81]}})");
+  EXPECT_NE(m.find("integration.gravity"), std::string::npos) << m;
+  EXPECT_NE(m.find("no static equilibrium"), std::string::npos) << m;
 }
 
 TEST(Experiment, EveryFieldIsOptionalOverTheBase) {
