@@ -70,7 +70,12 @@ std::uint64_t fnv(std::uint64_t h, const void* p, std::size_t n) {
 double Simulation::automaticTimeStep(const SimulationConfig& c, double minMass, double gn) {
   const double g =
       gn + (c.material.mu > 0 ? c.material.gtOverGn * gn : 0.0);  // tangential dashpot: friction only
-  return std::min(c.integration.dtFactor * springStepScale(c, minMass, gn), dampingStepLimit(minMass, g));
+  // Evaluated as dtFactor * sqrt(m / k) * (sqrt(1 + zeta^2) - zeta), left to right, as it always was:
+  // dtFactor * springStepScale() rounds differently for some dtFactor and would change every trajectory.
+  const double k = std::max(c.material.kn, c.material.wallKn);
+  const double zeta = gn / (2 * std::sqrt(0.5 * minMass * k));
+  const double spring = c.integration.dtFactor * std::sqrt(minMass / k) * (std::sqrt(1 + zeta * zeta) - zeta);
+  return std::min(spring, dampingStepLimit(minMass, g));
 }
 
 double Simulation::springStepScale(const SimulationConfig& c, double minMass, double gn) {

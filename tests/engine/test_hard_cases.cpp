@@ -53,6 +53,13 @@ TEST(HardCases, AutomaticTimeStepIsTheDocumentedDampingAwareFormula) {
   EXPECT_NEAR(Simulation(test::hcpCube(4, 1.0, 1), cfg).state().dt0, 0.15 * std::sqrt(m / 1e4), 1e-15);
   cfg.integration.dt = 2e-4;
   EXPECT_EQ(Simulation(test::hcpCube(4, 1.0, 1), cfg).state().dt0, 2e-4);
+  // Bit for bit, for the dtFactors the presets use: the step's rounding is part of every trajectory (an
+  // algebraically equal reordering once changed the GUI's fixed-seed run at dtFactor 0.1).
+  cfg = SimulationConfig{};
+  for (double f : {0.1, 0.15, 0.2, 0.3}) {
+    cfg.integration.dtFactor = f;
+    EXPECT_EQ(Simulation(test::hcpCube(4, 1.0, 1), cfg).state().dt0, test::automaticDt(cfg, m)) << f;
+  }
   // Strong dashpots: the spring formula at dtFactor 0.5 exceeds the dashpots' limit m / (8 gn), which
   // then sets the step.
   cfg.integration.dt = 0;
