@@ -67,12 +67,25 @@ std::uint64_t fnv(std::uint64_t h, const void* p, std::size_t n) {
 
 }  // namespace
 
+double Simulation::stiffestSpring(const Material& m) {
+  double k = std::max(m.kn, m.wallKn);
+  // With friction the tangential spring acts on the contact points' relative sliding, which for solid
+  // spheres (I = 2/5 m R^2) has 1 + m R^2 / I = 3.5 times less inertia than the normal motion: it is as
+  // stiff as a normal spring of 3.5 kt (the default kt = 2/7 kn is exactly kn). It sets the step only
+  // when stiffer than that (the margin keeps the default's rounding, and so its trajectories).
+  if (m.mu > 0) {
+    const double kt = 3.5 * m.ktOverKn * m.kn;
+    if (kt > k * (1 + 1e-9)) k = kt;
+  }
+  return k;
+}
+
 double Simulation::automaticTimeStep(const SimulationConfig& c, double minMass, double gn) {
   const double g =
       gn + (c.material.mu > 0 ? c.material.gtOverGn * gn : 0.0);  // tangential dashpot: friction only
   // Evaluated as dtFactor * sqrt(m / k) * (sqrt(1 + zeta^2) - zeta), left to right, as it always was:
   // dtFactor * springStepScale() rounds differently for some dtFactor and would change every trajectory.
-  const double k = std::max(c.material.kn, c.material.wallKn);
+  const double k = stiffestSpring(c.material);
   const double zeta = gn / (2 * std::sqrt(0.5 * minMass * k));
   const double spring = c.integration.dtFactor * std::sqrt(minMass / k) * (std::sqrt(1 + zeta * zeta) - zeta);
   return std::min(spring, dampingStepLimit(minMass, g));
@@ -81,7 +94,7 @@ double Simulation::automaticTimeStep(const SimulationConfig& c, double minMass, 
 double Simulation::springStepScale(const SimulationConfig& c, double minMass, double gn) {
   // Lightest sphere on the stiffest contact; a dashpot of damping ratio zeta (for two of the lightest
   // spheres) lowers the stability limit of the explicit scheme by sqrt(1 + zeta^2) - zeta.
-  const double k = std::max(c.material.kn, c.material.wallKn);
+  const double k = stiffestSpring(c.material);
   const double zeta = gn / (2 * std::sqrt(0.5 * minMass * k));
   return std::sqrt(minMass / k) * (std::sqrt(1 + zeta * zeta) - zeta);
 }

@@ -41,7 +41,9 @@ inline double sphereMass(double r, double rho = 1.0) {
 /// zeta = gn / (2 sqrt(m_eff k_max)) the dashpot's damping ratio for two of the lightest spheres, capped
 /// by the dashpots' step limit m_min / (8 g).
 inline double automaticDt(const SimulationConfig& c, double minMass) {
-  const double k = std::max(c.material.kn, c.material.wallKn);
+  double k = std::max(c.material.kn, c.material.wallKn);
+  if (c.material.mu > 0 && 3.5 * c.material.ktOverKn * c.material.kn > k * (1 + 1e-9))
+    k = 3.5 * c.material.ktOverKn * c.material.kn;  // the tangential spring on solid spheres' sliding
   double gn = c.material.gn;
   if (c.material.restitution > 0) {
     const double le = std::log(c.material.restitution);

@@ -123,6 +123,33 @@ TEST(HardCases, GravityIsRefusedWithStressControlledWallsAndSettlesInAFixedBox) 
   EXPECT_NEAR(f[5], 0.0, 0.01 * weight);
 }
 
+// Proves: a tangential spring much stiffer than the normal one (kt = 10 kn, mu 0.5) sets the automatic
+// step: for solid spheres it acts like a normal spring of 3.5 kt, so dt0 is sqrt(35) times smaller than
+// with the default kt = 2/7 kn (which is exactly kn and leaves the step as it was). The run converges with
+// the books closed within 1%; before, the step ignored kt, the scheme gained 3% of the work done and the
+// run reached its step limit at an unbalanced force of 0.11.
+TEST(HardCases, StiffTangentialSpringsSetTheAutomaticStep) {
+  SimulationConfig cfg;
+  cfg.material.mu = 0.5;
+  const double p = 1e-3 * cfg.material.kn / 0.5;
+  cfg.walls.setHydrostatic(p);
+  const double m = test::sphereMass(0.5);
+  const double dtDefault = Simulation(test::hcpCube(6, 0.8, 3), cfg).state().dt0;
+  cfg.material.mu = 0;
+  EXPECT_EQ(dtDefault, Simulation(test::hcpCube(6, 0.8, 3), cfg).state().dt0)
+      << "kt = 2/7 kn changed the step";
+  cfg.material.mu = 0.5;
+  cfg.material.ktOverKn = 10;
+  Simulation sim(test::hcpCube(6, 0.8, 3), cfg);
+  EXPECT_EQ(sim.state().dt0, test::automaticDt(cfg, m));
+  EXPECT_LT(sim.state().dt0, dtDefault / 5);
+  const RunResult r = sim.relax();
+  report("stiffTangential.steps", static_cast<double>(r.steps));
+  ASSERT_EQ(r.status, RunStatus::Converged) << r.message;
+  EXPECT_LT(std::abs(r.final.energy.relativeImbalance()), 0.01);
+  EXPECT_NEAR(r.final.meanStress, p, 0.01 * p);
+}
+
 // Proves: light walls (walls.massFactor 0.01: a wall of ~1.5 spheres' mass on ~50 contacts) relax cleanly
 // with the automatic step, which follows the walls' own frequency (omega^2 = n k_w / M) when they are
 // faster than the spheres: the step is below the spheres' formula, the run converges with the books

@@ -100,6 +100,9 @@ class Simulation {
   /// sqrt(m_min / k_max) (sqrt(1 + zeta^2) - zeta): the automatic step is dtFactor times it; FIRE grows
   /// dt to at most half of it (velocity Verlet is unstable at ~0.7 of it).
   static double springStepScale(const SimulationConfig& c, double minMass, double gn);
+  /// The stiffest spring the step must resolve: max(kn, wallKn), or 3.5 kt (the tangential spring on
+  /// the sliding of solid spheres) when friction is on and that is stiffer.
+  static double stiffestSpring(const Material& m);
 
  private:
   struct Impl;
