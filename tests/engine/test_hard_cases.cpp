@@ -16,14 +16,20 @@ bool cleanStatus(const RunResult& r) {
   return (r.status == RunStatus::StepLimit || r.status == RunStatus::BlewUp) && !r.message.empty();
 }
 
+// Loads the walls hydrostatically at p R / Kn = level (unit diameter) and returns the pressure.
+double loadAt(SimulationConfig& cfg, double level) {
+  const double p = level * cfg.material.kn / 0.5;
+  cfg.walls.setHydrostatic(p);
+  return p;
+}
+
 // Proves: Kn = 1e8 (10^4 times the letter's) with the automatic time step relaxes without blow-up at
 // the same p R / Kn = 1e-4: dt follows sqrt(m / Kn) (the documented formula), and the
 // wall stresses meet the tolerance and the Love-Weber stress equals the pressure within 1%.
 TEST(HardCases, VeryStiffContactsWithAutomaticTimeStep) {
   SimulationConfig cfg;
   cfg.material.kn = 1e8;
-  const double p = 1e-4 * cfg.material.kn / 0.5;
-  cfg.walls.setHydrostatic(p);
+  const double p = loadAt(cfg, 1e-4);
   Simulation sim(test::hcpCube(6, 0.8, 2), cfg);
   EXPECT_NEAR(sim.state().dt0, test::automaticDt(cfg, test::sphereMass(0.5)), 1e-12 * sim.state().dt0);
   const RunResult r = sim.relax();
@@ -78,8 +84,7 @@ TEST(HardCases, LargeDtFactorsRelaxWithFire) {
   for (double f : {0.3, 0.5}) {
     SimulationConfig cfg;
     cfg.integration.dtFactor = f;
-    const double p = 1e-3 * cfg.material.kn / 0.5;
-    cfg.walls.setHydrostatic(p);
+    const double p = loadAt(cfg, 1e-3);
     Simulation sim(test::hcpCube(6, 0.8, 3), cfg);
     double largest = 0;
     const RunResult r = sim.relax([&](const Observables&) {
@@ -131,8 +136,7 @@ TEST(HardCases, GravityIsRefusedWithStressControlledWallsAndSettlesInAFixedBox) 
 TEST(HardCases, StiffTangentialSpringsSetTheAutomaticStep) {
   SimulationConfig cfg;
   cfg.material.mu = 0.5;
-  const double p = 1e-3 * cfg.material.kn / 0.5;
-  cfg.walls.setHydrostatic(p);
+  const double p = loadAt(cfg, 1e-3);
   const double m = test::sphereMass(0.5);
   const double dtDefault = Simulation(test::hcpCube(6, 0.8, 3), cfg).state().dt0;
   cfg.material.mu = 0;
@@ -158,8 +162,7 @@ TEST(HardCases, StiffTangentialSpringsSetTheAutomaticStep) {
 TEST(HardCases, LightWallsSetTheAutomaticStep) {
   SimulationConfig cfg;
   cfg.walls.massFactor = 0.01;
-  const double p = 1e-3 * cfg.material.kn / 0.5;
-  cfg.walls.setHydrostatic(p);
+  const double p = loadAt(cfg, 1e-3);
   Simulation sim(test::hcpCube(6, 0.8, 3), cfg);
   EXPECT_LT(sim.state().dt0, 0.5 * test::automaticDt(cfg, test::sphereMass(0.5)));
   const RunResult r = sim.relax();
@@ -183,8 +186,7 @@ TEST(HardCases, LightWallsSetTheAutomaticStep) {
 TEST(HardCases, StrongDashpotsRelaxWithFireWithoutGainingEnergy) {
   SimulationConfig cfg;
   cfg.material.restitution = 0.1;
-  const double p = 1e-3 * cfg.material.kn / 0.5;
-  cfg.walls.setHydrostatic(p);
+  const double p = loadAt(cfg, 1e-3);
   Simulation sim(test::hcpCube(8, 0.8, 1), cfg);
   const double m = test::sphereMass(0.5);
   const double le = std::log(0.1);
