@@ -7,6 +7,7 @@
 #include <QJsonParseError>
 #include <QString>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -60,8 +61,10 @@ std::string jsonTypeName(const QJsonValue& v) {
       return "number";
     case QJsonValue::String:
       return "string \"" + v.toString().toStdString() + "\"";
-    case QJsonValue::Array:
-      return "array";
+    case QJsonValue::Array: {
+      const auto n = v.toArray().size();
+      return "an array of " + std::to_string(n) + (n == 1 ? " element" : " elements");
+    }
     case QJsonValue::Object:
       return "object";
     default:
@@ -389,7 +392,7 @@ void walk(Experiment& e, const QJsonObject& obj, const std::string& prefix, cons
     const std::string hint = closestKey(key);
     throw PipelineError(where + "unknown key '" + key + "'" +
                         (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
-                        "; `elaston run --help-keys` lists the keys");
+                        "; `elaston keys` lists the keys");
   }
 }
 
@@ -409,6 +412,44 @@ std::string valueText(const QJsonValue& v) {
   if (v.isBool()) return v.toBool() ? "true" : "false";
   if (v.isString()) return "\"" + v.toString().toStdString() + "\"";
   return QJsonDocument(v.toArray()).toJson(QJsonDocument::Compact).toStdString();
+}
+
+// Qt's JSON parser keeps the last of two equal keys in an object without a word; a hand-edited experiment
+// with a key given twice would then run with a value its author may not have meant. `text` is valid JSON.
+void refuseDuplicateKeys(const std::string& text, const std::string& where) {
+  struct Level {
+    bool object;
+    std::string path;
+    std::vector<std::string> keys;
+  };
+  std::vector<Level> stack;
+  std::string pendingKey;  // the key whose value comes next (the name of a nested object)
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '"') {
+      std::string tok;
+      for (++i; i < text.size() && text[i] != '"'; ++i) {
+        if (text[i] == '\\' && i + 1 < text.size()) tok += text[i++];
+        tok += text[i];
+      }
+      std::size_t j = i + 1;
+      while (j < text.size() && std::isspace(static_cast<unsigned char>(text[j]))) ++j;
+      if (j < text.size() && text[j] == ':' && !stack.empty() && stack.back().object) {
+        Level& L = stack.back();
+        const std::string full = L.path.empty() ? tok : L.path + "." + tok;
+        if (std::find(L.keys.begin(), L.keys.end(), tok) != L.keys.end())
+          throw PipelineError(where + "key '" + full +
+                              "' is given twice; accepted: each key once (which value was meant?)");
+        L.keys.push_back(tok);
+        pendingKey = full;
+      }
+    } else if (c == '{' || c == '[') {
+      const std::string path = stack.empty() ? "" : (c == '{' ? pendingKey : pendingKey + "[]");
+      stack.push_back(Level{c == '{', path, {}});
+    } else if (c == '}' || c == ']') {
+      if (!stack.empty()) stack.pop_back();
+    }
+  }
 }
 
 }  // namespace
@@ -436,6 +477,15 @@ void Experiment::validate() const {
     config.validate();
   } catch (const InvalidParameter& e) {
     throw PipelineError(std::string("key ") + e.what());
+  }
+  {
+    int nx = 0, ny = 0, nz = 0;
+    hcpDimensions(sample, nx, ny, nz);
+    const long long sites = static_cast<long long>(nx) * ny * nz;
+    if (sample.targetCount > sites)
+      bad("sample.targetCount", std::to_string(sample.targetCount),
+          "[0, " + std::to_string(sites) + "] (the lattice sites of this " + numberText(sample.lx) + " x " +
+              numberText(sample.ly) + " x " + numberText(sample.lz) + " box)");
   }
   for (std::size_t i = 0; i < 3; ++i)
     if (!(stressRatio[i] >= 0) || !std::isfinite(stressRatio[i]))
@@ -530,6 +580,7 @@ Experiment parseExperiment(const std::string& jsonText, const Experiment& base, 
                         std::to_string(col) + ": " + perr.errorString().toStdString());
   }
   if (!doc.isObject()) throw PipelineError(where + "the experiment must be a JSON object { ... }");
+  refuseDuplicateKeys(jsonText, where);
   Experiment e = base;
   walk(e, doc.object(), "", where);
   try {
@@ -597,10 +648,18 @@ std::string toJson(const Experiment& e) {
 }
 
 std::vector<KeyDoc> experimentKeys() {
-  const Experiment d;
+  // The defaults a run gets: `elaston run` starts from the paper preset when no --preset is given.
+  const Experiment d = preset("paper");
   std::vector<KeyDoc> r;
-  for (auto& f : registry())
-    r.push_back(KeyDoc{f.key, kindName(f.kind), valueText(f.get(d)), f.range, f.doc});
+  for (auto& f : registry()) {
+    KeyDoc k{f.key, kindName(f.kind), valueText(f.get(d)), f.range, f.doc, {}};
+    for (auto& name : presetNames()) {
+      if (name == "paper") continue;
+      const std::string v = valueText(f.get(preset(name)));
+      if (v != k.defaultValue) k.otherPresets += (k.otherPresets.empty() ? "" : ", ") + name + ": " + v;
+    }
+    r.push_back(std::move(k));
+  }
   return r;
 }
 

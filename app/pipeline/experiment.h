@@ -68,8 +68,10 @@ std::string toJson(const Experiment& e);
 
 struct KeyDoc {
   std::string key, type, defaultValue, range, doc;
+  std::string otherPresets;  ///< "quick: 6" where another preset's value differs from the default
 };
-/// Every key with its type, default, accepted range and meaning (for --help-keys and the README).
+/// Every key with its type, default (the paper preset's: what `elaston run` starts from without
+/// --preset), the other presets' values where they differ, accepted range and meaning (`elaston keys`).
 std::vector<KeyDoc> experimentKeys();
 
 }  // namespace elaston::pipeline

@@ -85,8 +85,18 @@ RunResult SampleSession::relax(const std::function<bool(const Observables&)>& pr
     if (cancel && cancel->load(std::memory_order_relaxed)) return false;
     return progress ? progress(o) : true;
   };
+  // A continued state that already meets the criteria is at static equilibrium: stepping it on would
+  // only let a marginal packing creep (and change its statistics) for nothing.
+  if (sim_->state().step > 0) {
+    const Observables o = sim_->observables();
+    if (sim_->atEquilibrium(o)) {
+      last_ = RunResult{};
+      last_.status = RunStatus::Converged;
+      last_.final = o;
+      return last_;
+    }
+  }
   last_ = sim_->relax(keepGoing);
-  stepsTaken_ += last_.steps;
   seconds_ += last_.wallSeconds;
   return last_;
 }
@@ -102,7 +112,7 @@ SampleRecord SampleSession::record() const {
   r.contacts = o.contacts;
   r.wallContacts = o.wallContacts;
   r.rattlers = o.rattlers;
-  r.steps = stepsTaken_;
+  r.steps = sim_->state().step;  // from the lattice: a continued sample counts the steps before too
   r.wallSeconds = seconds_;
   r.unbalancedForce = o.unbalancedForce;
   r.stressError = o.wallStressError;

@@ -77,7 +77,6 @@ class SampleSession {
   SampleTask task_;
   std::unique_ptr<Simulation> sim_;
   RunResult last_;
-  std::int64_t stepsTaken_ = 0;
   double seconds_ = 0;
   double initialVolume_ = 0;
 };

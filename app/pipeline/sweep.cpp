@@ -228,9 +228,10 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
   const auto start = std::chrono::steady_clock::now();
   double busySeconds = 0;  // summed wall seconds of the samples run now
   std::size_t next = 0, ranNow = 0;
-  auto report = [&](const std::string& last) {  // under m
+  auto report = [&](const std::string& last, bool failed = false) {  // under m
     prog.elapsedSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     prog.lastFinished = last;
+    prog.lastFailed = failed;
     const std::size_t left = prog.total - prog.done - prog.failed;
     prog.etaSeconds =
         ranNow > 0 ? busySeconds / static_cast<double>(ranNow) * static_cast<double>(left) / jobs : -1;
@@ -283,7 +284,7 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
         result.errors.push_back(error);
         if (!records[i]) ++prog.failed, ++result.failed;
       }
-      if (finished || !error.empty()) report(t.id);
+      if (finished || !error.empty()) report(t.id, !finished);
       const auto g = static_cast<std::size_t>(t.pressureIndex);
       if (--toRun[g] > 0 || !options.extrasAsPressuresFinish || cancelled()) continue;
       std::vector<const SampleRecord*> group;  // complete: no worker writes these records any more

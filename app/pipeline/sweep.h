@@ -20,6 +20,7 @@ struct SweepProgress {
   std::size_t total = 0, done = 0, skipped = 0, failed = 0, running = 0;
   double elapsedSeconds = 0, etaSeconds = -1;  ///< -1: not known yet
   std::string lastFinished;                    ///< id of the sample that just finished
+  bool lastFailed = false;                     ///< ... with no result (an error; nothing written)
 };
 
 struct SweepOptions {

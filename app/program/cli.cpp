@@ -108,7 +108,9 @@ Experiment composeExperiment(const std::string& presetName, const std::string& f
 /// --jobs N, [1, 256].
 int parseJobs(const std::string& v) {
   long long n = 0;
-  if (!parseInt(v, n) || n < 1 || n > 256)
+  if (!parseInt(v, n))
+    throw PipelineError("--jobs " + v + " is not an integer: accepted an integer in [1, 256]");
+  if (n < 1 || n > 256)
     throw PipelineError("--jobs " + v + " is out of range: accepted an integer in [1, 256]");
   return static_cast<int>(n);
 }
@@ -144,8 +146,8 @@ class ProgressPrinter {
       if (p.lastFinished.empty() && printedStart_) return;
       printedStart_ = true;
       err_ << "progress: " << (p.done + p.failed) << "/" << p.total << " samples"
-           << (p.lastFinished.empty() ? "" : " (" + p.lastFinished + " done)") << ", elapsed "
-           << duration(p.elapsedSeconds) << ", ETA " << duration(p.etaSeconds) << "\n"
+           << (p.lastFinished.empty() ? "" : " (" + p.lastFinished + (p.lastFailed ? " failed)" : " done)"))
+           << ", elapsed " << duration(p.elapsedSeconds) << ", ETA " << duration(p.etaSeconds) << "\n"
            << std::flush;
     }
   }
@@ -155,6 +157,31 @@ class ProgressPrinter {
   bool quiet_, tty_;
   bool printedStart_ = false;
 };
+
+// Text for HTML: the fits' summaries name quantities like <F>.
+std::string html(const std::string& t) {
+  std::string r;
+  for (char c : t) {
+    if (c == '<')
+      r += "&lt;";
+    else if (c == '>')
+      r += "&gt;";
+    else if (c == '&')
+      r += "&amp;";
+    else
+      r += c;
+  }
+  return r;
+}
+
+// A directory holding a study of `elaston run` (its experiment.json or summary.csv): another command's
+// outputs written into it would replace parts of the study and leave a directory that contradicts itself.
+void refuseStudyDirectory(const std::string& dir, const std::string& command) {
+  for (const char* f : {"experiment.json", "summary.csv"})
+    if (fileExists(dir + "/" + f))
+      throw PipelineError("--out " + dir + " already holds a study (" + dir + "/" + f + "); " + command +
+                          " would overwrite parts of it: give a new or empty directory");
+}
 
 // ---- Results of one set of contacts: analysis.json -------------------------------------------------------
 std::string analysisJson(const ContactAnalysis& c, const std::string& source) {
@@ -186,8 +213,8 @@ void writeAnalysisReport(const std::string& dir, const ContactAnalysis& c,
       source + "</h1>\n";
   h += "<p>" + std::to_string(c.fits.contacts) + " contacts with E &gt; 0 (" +
        std::to_string(c.fits.droppedZeroEnergies) + " with E = 0 left out), Kn = " + brief(c.kn) + ".</p>\n";
-  h += "<p><b>Energies:</b> " + c.fits.ml.summary + "</p>\n";
-  if (c.extras.forceLaws.ok) h += "<p><b>Forces:</b> " + c.extras.forceLaws.verdict + "</p>\n";
+  h += "<p><b>Energies:</b> " + html(c.fits.ml.summary) + "</p>\n";
+  if (c.extras.forceLaws.ok) h += "<p><b>Forces:</b> " + html(c.extras.forceLaws.verdict) + "</p>\n";
   const auto& L = c.fits.letterBe.forceFit;
   h += "<p>The letter's procedure (least squares on the force histogram): beta = " + brief(L.beta) +
        " &plusmn; " + brief(L.betaError) + ", mu = " + brief(L.mu) + " &plusmn; " + brief(L.muError) +
@@ -197,7 +224,7 @@ void writeAnalysisReport(const std::string& dir, const ContactAnalysis& c,
   for (auto& f : figures)
     h += "<figure><img src=\"figures/" + f.name + ".png\"><figcaption>" + f.spec.title +
          "</figcaption></figure>\n";
-  for (auto& n : notes) h += "<p>Note: " + n + "</p>\n";
+  for (auto& n : notes) h += "<p>Note: " + html(n) + "</p>\n";
   h += "</body></html>\n";
   writeFileAtomic(dir + "/report.html", h);
 }
@@ -221,13 +248,17 @@ int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::o
       outDir = value("--out");
     } else if (o == "--kn") {
       const std::string v = value("--kn");
-      if (!parseDouble(v, kn) || !(kn > 0) || !std::isfinite(kn))
+      if (!parseDouble(v, kn))
+        throw PipelineError("--kn " + v + " is not a number: accepted a number in (0, inf)");
+      if (!(kn > 0) || !std::isfinite(kn))
         throw PipelineError("--kn " + v + " is out of range: accepted a number in (0, inf)");
     } else if (o == "--include-walls") {
       walls = true;
     } else if (o == "--bootstrap") {
       const std::string v = value("--bootstrap");
-      if (!parseInt(v, boot) || boot < 0 || boot > 100000)
+      if (!parseInt(v, boot))
+        throw PipelineError("--bootstrap " + v + " is not an integer: accepted an integer in [0, 100000]");
+      if (boot < 0 || boot > 100000)
         throw PipelineError("--bootstrap " + v + " is out of range: accepted an integer in [0, 100000]");
     } else if (!o.empty() && o[0] == '-') {
       throw PipelineError("elaston analyze: unknown option '" + o + "' (see elaston analyze --help)");
@@ -240,7 +271,13 @@ int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::o
   if (input.empty())
     throw PipelineError("elaston analyze: no CONTACTS.csv given (see elaston analyze --help)");
   if (outDir.empty()) throw PipelineError("elaston analyze: --out DIR is required");
-  const CsvTable t = parseCsv(readFile(input), input);
+  refuseStudyDirectory(outDir, "elaston analyze");
+  const std::string text = readFile(input);
+  if (text.rfind("\x89HDF", 0) == 0 || text.find('\0') != std::string::npos)
+    throw PipelineError(input + " is a binary file" + (text.rfind("\x89HDF", 0) == 0 ? " (HDF5)" : "") +
+                        ", not a CSV; accepted: comma-separated text with a header row (for a saved state, "
+                        "its samples/<id>/elastons.csv)");
+  const CsvTable t = parseCsv(text, input);
   const int cf = t.column("force"), ce = t.column("energy"), co = t.column("overlap"), c1 = t.column("id1"),
             c2 = t.column("id2");
   if (cf < 0 && ce < 0 && co < 0)
@@ -252,7 +289,9 @@ int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::o
   const bool haveKn = std::isfinite(kn);
   if (ce < 0 && !haveKn)
     throw PipelineError(input +
-                        ": without an energy column the energies come from E = F^2 / (2 Kn): give --kn");
+                        (cf >= 0 ? ": without an energy column the energies come from E = F^2 / (2 Kn)"
+                                 : ": without an energy column the energies come from E = Kn overlap^2 / 2") +
+                        ": give --kn");
   std::vector<double> energies, forces;
   std::size_t wallsLeft = 0;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
@@ -280,6 +319,13 @@ int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::o
     energies.push_back(E);
     if (std::isfinite(F)) forces.push_back(F);
   }
+  if (energies.empty())
+    throw PipelineError(input + ": no contacts to analyse (" + std::to_string(t.rows.size()) + " data rows" +
+                        (wallsLeft ? ", " + std::to_string(wallsLeft) +
+                                         " of them wall contacts, left out without "
+                                         "--include-walls"
+                                   : "") +
+                        ")");
   if (!haveKn) {
     // Forces cannot be related to energies without Kn; fit the energies only.
     forces.clear();
@@ -309,7 +355,7 @@ int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::o
 // ---- run ------------------------------------------------------------------------------------------------
 void forceNetworkImage(const Experiment& e, const std::string& dir, const SweepResult& sweep,
                        const Services& sv, std::vector<std::string>& images, std::ostream& err) {
-  if (!e.outputs.image3d) return;
+  if (!e.outputs.image3d || !e.outputs.figures) return;
   if (!sv.forceNetworkImage) {
     err << "note: no 3D image (this build has no force-network renderer)\n";
     return;
@@ -348,6 +394,15 @@ int finishStudy(const Experiment& e, const std::string& dir, const SweepResult& 
         << "; run the same command again to resume\n";
     return 130;
   }
+  if (sweep.failed > 0) {
+    // A sample with no result (it could not be built, or its files could not be written): a summary,
+    // fits and report without it would describe another study. The old ones stay as they were.
+    err << "error: " << sweep.failed << (sweep.failed == 1 ? " sample has" : " samples have")
+        << " no result (see above): summary.csv, fits.csv and report.html in " << dir
+        << " were left as they were; " << sweep.records.size()
+        << " samples are complete. Fix the cause and run the same command again to resume\n";
+    return 1;
+  }
   StudyAnalysis a;
   try {
     a = analyseStudy(e, sweep.records, sweep.extras);
@@ -361,19 +416,24 @@ int finishStudy(const Experiment& e, const std::string& dir, const SweepResult& 
   const auto res = writeStudyOutputs(e, dir, sweep, a, sv.figures, images);
   for (auto& n : res.notes) err << "note: " << n << "\n";
   std::size_t conv = a.used.size();
-  out << sweep.records.size() << " samples (" << sweep.ran << " run now, " << sweep.skipped << " read back), "
-      << conv << " at static equilibrium\n";
+  out << sweep.records.size() << (sweep.records.size() == 1 ? " sample (" : " samples (") << sweep.ran
+      << " run now, " << sweep.skipped << " read back), " << conv << " at static equilibrium\n";
   for (std::size_t i = 0; i < a.ensemble.pressures.size(); ++i) {
     const auto& p = a.ensemble.pressures[i];
     const auto& be = p.pooled.ml.boseEinstein;
+    if (!p.pooled.ok || !std::isfinite(be.beta)) {
+      out << "  p = " << std::setw(8) << brief(p.pressure) << ": no fit (" << p.pooled.contacts
+          << " contacts with E > 0: too few to fit)\n";
+      continue;
+    }
     out << "  p = " << std::setw(8) << brief(p.pressure) << ": beta = " << brief(be.beta) << " +- "
         << brief(be.betaError) << ", mu = " << brief(be.mu)
         << (be.atBoundary ? " (at its bound 0-)" : " +- " + brief(be.muError))
         << ", <E> = " << brief(p.pooled.meanEnergy)
         << ", preferred energy law: " << stats::toString(p.pooled.ml.bestByAicc) << "\n";
   }
-  out << "wrote " << dir << "/report.html, summary.csv, fits.csv\n";
-  return sweep.failed > 0 ? 1 : 0;
+  out << "wrote " << dir << "/" << (e.outputs.report ? "report.html, " : "") << "summary.csv, fits.csv\n";
+  return 0;
 }
 
 int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostream& out, std::ostream& err) {
@@ -420,6 +480,7 @@ int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostr
     if (!file.empty() || !presetName.empty())
       throw PipelineError(
           "elaston run --from: the experiment comes from the state file; no FILE or --preset");
+    refuseStudyDirectory(outDir, "elaston run --from (a new one-sample study)");
     LoadedState loaded = readStateFile(from);
     Experiment e = parseExperiment(loaded.meta.experimentJson, Experiment{}, from + " (its experiment)");
     for (auto& s : sets) {
@@ -454,7 +515,7 @@ int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostr
     sweep.records.push_back(r);
     sweep.ran = 1;
     if (rr.status == RunStatus::BlewUp) sweep.errors.push_back(task.id + ": " + rr.message);
-    out << task.id << ": " << r.status << " after " << r.steps << " more steps (step "
+    out << task.id << ": " << r.status << " after " << rr.steps << " more steps (step "
         << session.simulation().state().step << "), state hash " << std::hex << r.stateHash << std::dec
         << "\n";
     return finishStudy(e, outDir, sweep, sv, out, err);
@@ -571,12 +632,16 @@ int speedCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
   return 0;
 }
 
-int keysCommand(std::ostream& out) {
+int keysCommand(const std::vector<std::string>& a, std::ostream& out) {
+  if (a.size() > 1)
+    throw PipelineError("elaston keys: unexpected argument '" + a[1] + "' (elaston keys takes none)");
   out << "Experiment keys (JSON: nested objects, e.g. {\"material\": {\"kn\": 1e4}}; --set "
-         "material.kn=1e4):\n\n";
+         "material.kn=1e4).\nDefaults are the paper preset's, which `elaston run` starts from without "
+         "--preset; where another preset differs, its value is given in ( ).\n\n";
   for (auto& k : experimentKeys())
     out << "  " << std::left << std::setw(34) << k.key << std::setw(9) << k.type << " default "
-        << std::setw(12) << k.defaultValue << " accepted " << k.range << "\n      " << k.doc << "\n";
+        << std::setw(12) << k.defaultValue << " accepted " << k.range
+        << (k.otherPresets.empty() ? "" : " (" + k.otherPresets + ")") << "\n      " << k.doc << "\n";
   return 0;
 }
 }  // namespace
@@ -612,7 +677,7 @@ int runCommand(const std::vector<std::string>& args, const Services& services, s
     }
     if (args[0] == "run") return runCommand_(args, services, out, err);
     if (args[0] == "analyze" || args[0] == "analyse") return analyzeCommand(args, services, out, err);
-    if (args[0] == "keys" || args[0] == "--help-keys") return keysCommand(out);
+    if (args[0] == "keys" || args[0] == "--help-keys") return keysCommand(args, out);
     if (args[0] == "speed-study") return speedCommand(args, out, err);
     err << "elaston: unknown command '" << args[0] << "'\n\n" << usage();
     return 1;

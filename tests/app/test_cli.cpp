@@ -162,6 +162,94 @@ TEST(Cli, BadExperimentFilesAreRefusedWithTheKey) {
   const Result keys = run("keys");
   EXPECT_EQ(keys.status, 0);
   EXPECT_NE(keys.output.find("tolerances.unbalancedForce"), std::string::npos);
+  EXPECT_NE(keys.output.find("(quick: 6)"), std::string::npos) << keys.output;
+  EXPECT_NE(run("keys --bogus").status, 0);
+  // A bad key points to the command that lists the keys, and that command exists.
+  writeFileAtomic(d / "typo.json", R"({"material": {"knn": 1e4}})");
+  r = run("run " + (d / "typo.json") + " --out " + (d / "o"));
+  EXPECT_NE(r.output.find("`elaston keys`"), std::string::npos) << r.output;
+  r = run("run --preset quick --out " + (d / "o") + " --jobs two");
+  EXPECT_NE(r.output.find("--jobs two is not an integer"), std::string::npos) << r.output;
+  // Checked before anything is written, not per sample.
+  r = run("run --preset quick --set sample.targetCount=100000 --out " + (d / "tc"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("sample.targetCount"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "tc")) << r.output;
+}
+
+namespace {
+const std::string kSmall =
+    " --set sample.lx=5 --set sample.ly=5 --set sample.lz=5 --set sweep.pressures=[50] "
+    "--set outputs.bootstrapReplicas=0 --set outputs.figures=false --set outputs.image3d=false --quiet";
+}
+
+TEST(Cli, OtherCommandsDoNotWriteIntoAStudy) {
+  TempDir d("guard");
+  Result r = run("run --preset paper" + kSmall + " --set sweep.samples=1 --out " + (d / "s"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string summary = readFile(d / "s/summary.csv"), fits = readFile(d / "s/fits.csv");
+  const std::string state = d / "s/samples/p00_s00/state.h5";
+  r = run("run --from " + state + " --out " + (d / "s"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("already holds a study"), std::string::npos) << r.output;
+  r = run("analyze " + (d / "s/samples/p00_s00/elastons.csv") + " --kn 1e4 --bootstrap 0 --out " + (d / "s"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("already holds a study"), std::string::npos) << r.output;
+  EXPECT_EQ(readFile(d / "s/summary.csv"), summary);
+  EXPECT_EQ(readFile(d / "s/fits.csv"), fits);
+  // An analysis may be redone in its own directory.
+  for (int k = 0; k < 2; ++k) {
+    r = run("analyze " + (d / "s/samples/p00_s00/elastons.csv") + " --kn 1e4 --bootstrap 0 --out " +
+            (d / "a"));
+    EXPECT_EQ(r.status, 0) << r.output;
+  }
+}
+
+TEST(Cli, FromAStateAtEquilibriumTakesNoStep) {
+  TempDir d("fromeq");
+  Result r = run("run --preset paper" + kSmall + " --set sweep.samples=1 --out " + (d / "s"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const CsvTable s0 = parseCsv(readFile(d / "s/summary.csv"), "summary.csv");
+  r = run("run --from " + (d / "s/samples/p00_s00/state.h5") + " --out " + (d / "c"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("after 0 more steps"), std::string::npos) << r.output;
+  EXPECT_EQ(readFile(d / "c/samples/p00_s00/elastons.csv"), readFile(d / "s/samples/p00_s00/elastons.csv"));
+  // summary.csv counts the steps from the lattice, the same as the study's row.
+  const CsvTable s1 = parseCsv(readFile(d / "c/summary.csv"), "summary.csv");
+  const auto steps = static_cast<std::size_t>(s0.column("steps"));
+  EXPECT_EQ(s1.rows.at(0).at(steps), s0.rows.at(0).at(steps));
+  // Tighter tolerances: it does continue.
+  r = run("run --from " + (d / "s/samples/p00_s00/state.h5") +
+          " --set tolerances.unbalancedForce=1e-5 --out " + (d / "t"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("after 0 more steps"), std::string::npos) << r.output;
+}
+
+TEST(Cli, ASampleWhoseFilesCannotBeWrittenLeavesTheStudyAsItWas) {
+  TempDir d("exportfail");
+  const std::string args =
+      "run --preset paper" + kSmall + " --set sweep.samples=2 --jobs 1 --out " + (d / "s");
+  Result r = run(args);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string summary = readFile(d / "s/summary.csv"), fits = readFile(d / "s/fits.csv"),
+                    report = readFile(d / "s/report.html");
+  // p00_s00 must run again, and its state file cannot be written (a directory is in the way).
+  fs::remove(d / "s/samples/p00_s00/result.json");
+  fs::remove(d / "s/samples/p00_s00/state.h5");
+  fs::create_directories(d / "s/samples/p00_s00/state.h5/blocker");
+  r = run(args);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("p00_s00"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("left as they were"), std::string::npos) << r.output;
+  EXPECT_EQ(readFile(d / "s/summary.csv"), summary);
+  EXPECT_EQ(readFile(d / "s/fits.csv"), fits);
+  EXPECT_EQ(readFile(d / "s/report.html"), report);
+  // Once the cause is gone, the same command completes the study.
+  fs::remove_all(d / "s/samples/p00_s00/state.h5");
+  r = run(args);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("1 run now, 1 read back"), std::string::npos) << r.output;
+  EXPECT_EQ(readFile(d / "s/summary.csv").substr(0, 40), summary.substr(0, 40));
 }
 
 TEST(Cli, FromStateContinuesBitForBit) {
@@ -233,6 +321,25 @@ TEST(Cli, AnalyzeReadsContactsFromAnywhere) {
   r = run("analyze " + (d / "forces.csv") + " --kn -1 --out " + (d / "c"));
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("(0, inf)"), std::string::npos) << r.output;
+  r = run("analyze " + (d / "forces.csv") + " --kn abc --out " + (d / "c"));
+  EXPECT_NE(r.output.find("--kn abc is not a number"), std::string::npos) << r.output;
+  // Overlaps only, without --kn: the message gives the conversion that needs it.
+  writeFileAtomic(d / "ov.csv", "overlap\n0.001\n");
+  r = run("analyze " + (d / "ov.csv") + " --out " + (d / "c"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("E = Kn overlap^2 / 2"), std::string::npos) << r.output;
+  // A header and no rows; a binary file (a state.h5 given by mistake): named, refused.
+  writeFileAtomic(d / "empty.csv", "force\n");
+  r = run("analyze " + (d / "empty.csv") + " --kn 1e4 --out " + (d / "c"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("empty.csv: no contacts"), std::string::npos) << r.output;
+  r = run("analyze " + (d / "q/samples/p02_s00/state.h5") + " --kn 1e4 --out " + (d / "c"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("binary file (HDF5)"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "c")) << "refused input writes nothing";
+  // The report is HTML: the fits' texts (which name <F>) are escaped.
+  const std::string html = readFile(d / "a/report.html");
+  EXPECT_EQ(html.find("<F>"), std::string::npos);
 }
 
 TEST(Cli, CtrlCLeavesOnlyCompleteFilesAndResumes) {

@@ -90,6 +90,7 @@ TEST(Experiment, WrongTypeIsRefusedWithTheKey) {
   EXPECT_NE(m.find("'sweep.samples'"), std::string::npos) << m;
   m = errorOf(R"({"walls": {"stressRatio": [1, 1]}})");
   EXPECT_NE(m.find("'walls.stressRatio'"), std::string::npos) << m;
+  EXPECT_NE(m.find("got an array of 2 elements"), std::string::npos) << m;
   m = errorOf(R"({"relaxation": {"method": "newton"}})");
   EXPECT_NE(m.find("'relaxation.method'"), std::string::npos) << m;
   EXPECT_NE(m.find("\"fire\""), std::string::npos) << m;
@@ -142,4 +143,52 @@ TEST(Experiment, KeyDocsCoverTheDefaults) {
     EXPECT_FALSE(k.doc.empty()) << k.key;
     EXPECT_FALSE(k.range.empty()) << k.key;
   }
+}
+
+TEST(Experiment, AKeyGivenTwiceIsRefused) {
+  // Qt's parser would keep the last value without a word.
+  std::string m = errorOf(R"({"material": {"kn": 1e4, "kn": 2e4}})");
+  EXPECT_NE(m.find("'material.kn' is given twice"), std::string::npos) << m;
+  EXPECT_NE(m.find("exp.json"), std::string::npos) << m;
+  m = errorOf(R"({"material": {"kn": 1e4}, "material": {"density": 2}})");
+  EXPECT_NE(m.find("'material' is given twice"), std::string::npos) << m;
+  // The same leaf name in different groups, strings holding quotes and colons, arrays: no duplicate.
+  m = errorOf(R"({"name": "a \"kn\": b", "sample": {"lx": 6}, "walls": {"stressRatio": [1, 1, 2]},
+                  "sweep": {"pressures": [1, 2]}, "material": {"kn": 1e4}})");
+  EXPECT_EQ(m, "");
+}
+
+TEST(Experiment, TargetCountBeyondTheLatticeIsRefusedBeforeAnythingRuns) {
+  int nx = 0, ny = 0, nz = 0;
+  Experiment e = preset("quick");
+  hcpDimensions(e.sample, nx, ny, nz);
+  const int sites = nx * ny * nz;
+  e.sample.targetCount = sites;
+  EXPECT_NO_THROW(e.validate());
+  e.sample.targetCount = sites + 1;
+  try {
+    e.validate();
+    FAIL() << "targetCount beyond the sites was accepted";
+  } catch (const PipelineError& ex) {
+    const std::string m = ex.what();
+    EXPECT_NE(m.find("sample.targetCount"), std::string::npos) << m;
+    EXPECT_NE(m.find("[0, " + std::to_string(sites) + "]"), std::string::npos) << m;
+  }
+}
+
+TEST(Experiment, KeyDefaultsAreWhatARunWithoutAPresetGets) {
+  const Experiment paper = preset("paper");
+  for (auto& k : experimentKeys()) {
+    if (k.key == "sample.keep") {
+      EXPECT_EQ(k.defaultValue, "0.8");
+      EXPECT_EQ(k.otherPresets, "");
+    }
+    if (k.key == "integration.dtFactor") EXPECT_EQ(k.defaultValue, "0.1");
+    if (k.key == "integration.exactEnergyBooks") EXPECT_EQ(k.defaultValue, "false");
+    if (k.key == "sample.lx") {
+      EXPECT_EQ(k.defaultValue, "10");
+      EXPECT_EQ(k.otherPresets, "quick: 6");
+    }
+  }
+  EXPECT_EQ(paper.sample.keep, 0.8);
 }

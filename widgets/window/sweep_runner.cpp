@@ -63,7 +63,7 @@ void SweepRunner::cancel() {
 
 void SweepRunner::onProgress(const pipeline::SweepProgress& p) {
   std::deque<charts::SweepPoint> points;
-  if (!p.lastFinished.empty()) {
+  if (!p.lastFinished.empty() && !p.lastFailed) {
     try {
       const pipeline::SampleRecord r =
           pipeline::readSampleRecord(dir_ + "/samples/" + p.lastFinished + "/result.json");
