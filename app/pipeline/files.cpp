@@ -34,7 +34,9 @@ std::string temporaryName(const std::string& path) {
 void writeFileAtomic(const std::string& path, const std::string& content) {
   const std::string tmp = temporaryName(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw PipelineError("cannot write '" + path + "': " + std::strerror(errno));
+  if (fd < 0)
+    throw PipelineError("cannot write '" + path + "': its temporary '" + tmp + "' cannot be created (" +
+                        std::strerror(errno) + "); the old file, if any, is unchanged");
   const char* p = content.data();
   std::size_t left = content.size();
   while (left > 0) {

@@ -209,6 +209,16 @@ TEST(Files, AtomicWriteLeavesTheOldFileOnFailure) {
   EXPECT_THROW(writeFileAtomic(path + "/below", "x"), PipelineError);
   EXPECT_THROW(makeDirectories(path + "/sub"), PipelineError);
   EXPECT_EQ(readFile(path), "old\n");
+  // A directory where the temporary goes: the message names the temporary, not the file, as the culprit.
+  std::filesystem::create_directories(temporaryName(path));
+  try {
+    writeFileAtomic(path, "new\n");
+    FAIL() << "expected an error";
+  } catch (const PipelineError& e) {
+    EXPECT_NE(std::string(e.what()).find("its temporary '" + temporaryName(path) + "'"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(readFile(path), "old\n");
 }
 
 TEST(Files, CsvReadsQuotedCellsAndRejectsRaggedRows) {
