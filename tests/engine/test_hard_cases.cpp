@@ -272,29 +272,58 @@ TEST(HardCases, VeryLooseSample) {
 }
 
 // Proves: one sphere, and two spheres, between six stress-controlled walls do not crash; they reach
-// equilibrium or end with a clean status, never NaN. A lone sphere squeezed by six walls has the closed
-// form kn delta = p (d - 2 delta)^2 on each face.
+// equilibrium or end with a clean status, never NaN. A lone sphere (diameter d) squeezed by six walls
+// has a closed form in which the face area shrinks as the walls move in. Derivation (engine: the load on
+// a wall of axis a is sigma faceArea_(a), the product of the other two axes' wall separations; the
+// sphere-wall spring is kw = kn): the sphere is in equilibrium along each axis b only if its overlaps
+// with the two walls of b are equal, delta_b; both walls then sit r - delta_b from its centre, so they
+// are d - 2 delta_b apart. Wall a balances kn delta_a = p (d - 2 delta_b)(d - 2 delta_c), and the
+// hydrostatic solution is kn delta = p (d - 2 delta)^2 on each face. The Love-Weber stress is then p
+// exactly: 2 kn delta (d/2 - delta) / (d - 2 delta)^3 = kn delta / (d - 2 delta)^2. It is tested at
+// p = 500 (p R / Kn = 0.025, inside the range PressuresOverFiveDecades covers), where delta = 0.0420
+// is 16% below the fixed-area answer p / kn = 0.05 (at the other cases' p = 2 the area correction is
+// 0.08%, invisible): an engine that loaded the walls by p times the initial area would fail.
 TEST(HardCases, OneAndTwoSpheresInTheBox) {
   const double p = 2.0;
   // One sphere touching all six walls of a unit box.
   {
+    const double pOne = 500.0;
     Sample s;
     s.positions = {{0.5, 0.5, 0.5}};
     s.radii = {0.5};
     s.box = {{0, 0, 0}, {1, 1, 1}};
     SimulationConfig cfg;
-    cfg.walls.setHydrostatic(p);
+    cfg.walls.setHydrostatic(pOne);
+    cfg.tolerances.wallStress = 1e-6;
+    cfg.tolerances.unbalancedForce = 1e-6;
     Simulation sim(s, cfg);
     const RunResult r = sim.relax();
     report("oneSphere.steps", static_cast<double>(r.steps));
     ASSERT_TRUE(observablesSane(r.final));
     ASSERT_EQ(r.status, RunStatus::Converged) << r.message;
-    // kn delta = p (1 - 2 delta)^2: solve by fixed point.
-    double d = 0;
-    for (int k = 0; k < 100; ++k) d = p * (1 - 2 * d) * (1 - 2 * d) / cfg.material.kn;
+    // kn delta = p (1 - 2 delta)^2, d = 1: the root in (0, 1/2) of the quadratic
+    // 4 p delta^2 - (4 p + kn) delta + p = 0.
+    const double kn = cfg.material.kn;
+    const double delta =
+        ((4 * pOne + kn) - std::sqrt((4 * pOne + kn) * (4 * pOne + kn) - 16 * pOne * pOne)) / (8 * pOne);
+    report("oneSphere.closedFormDelta", delta);
+    report("oneSphere.fixedAreaDelta", pOne / kn);
+    ASSERT_NEAR(kn * delta, pOne * (1 - 2 * delta) * (1 - 2 * delta), 1e-9 * kn * delta);
+    // The case must tell the shrinking face from a fixed one (kn delta = p).
+    ASSERT_GT(std::abs(delta - pOne / kn), 0.1 * delta);
+    // The tolerances (1e-6 on the wall stresses and the sphere's net force) fix delta to ~1e-6.
     EXPECT_EQ(r.final.wallContacts, 6);
-    for (const auto& e : sim.elastons()) EXPECT_NEAR(e.overlap, d, 0.02 * d);
-    EXPECT_NEAR(r.final.meanStress, p, 0.01 * p);
+    const auto el = sim.elastons();
+    ASSERT_EQ(el.size(), 6u);
+    double worst = 0;
+    for (const auto& e : el) {
+      worst = std::max(worst, std::abs(e.overlap / delta - 1));
+      EXPECT_NEAR(e.overlap, delta, 1e-5 * delta) << "wall " << -1 - e.b;
+    }
+    report("oneSphere.maxRelOverlapError", worst);
+    for (int a = 0; a < 3; ++a)
+      EXPECT_NEAR(r.final.box.hi[a] - r.final.box.lo[a], 1 - 2 * delta, 1e-5 * delta) << "axis " << a;
+    EXPECT_NEAR(r.final.meanStress, pOne, 1e-5 * pOne);
   }
   // One and two spheres left in the box of a 5 x 5 x 5 lattice: the walls travel far to find them.
   for (std::int64_t n : {1, 2}) {

@@ -1,5 +1,6 @@
-// Observables of a relaxed letter sample (L = 10, keep 0.8, p R / Kn = 1e-4): physical ranges, and
-// every derived number recomputed independently from the elastons and the state.
+// Observables of a hand-built row of three spheres against answers worked out by hand, and of a relaxed
+// letter sample (L = 10, keep 0.8, p R / Kn = 1e-4): physical ranges, and every derived number checked
+// for consistency with the elastons and the state it is defined from.
 #include <gtest/gtest.h>
 
 #include "elaston/simulation.h"
@@ -28,6 +29,92 @@ std::vector<char> rattlersOf(const std::vector<Elaston>& el, std::size_t N, std:
       if (!rattler[i] && count[i] < threshold) rattler[i] = 1, changed = true;
   }
   return rattler;
+}
+
+// A hand-built configuration with answers known in closed form: three unit spheres in a row along x
+// in a fixed box, the row pressed between the x walls and lying on the y- and z- walls, every contact
+// (two sphere-sphere, two x walls, three y-, three z-) overlapping by the same delta, at rest. The
+// y+ and z+ walls are far away. With xPlusGap > 0 the x+ wall is moved off the last sphere.
+struct Row {
+  static constexpr double d = 1.0, r = 0.5, delta = 0.01, Ly = 2.0, Lz = 2.0;
+  static constexpr double Lx = 3 * d - 4 * delta;  // r - delta + 2 (d - delta) + r - delta
+  static Sample sample(double xPlusGap = 0) {
+    Sample s;
+    for (int i = 0; i < 3; ++i) s.positions.push_back({r - delta + i * (d - delta), r - delta, r - delta});
+    s.radii = {r, r, r};
+    s.box = {{0, 0, 0}, {Lx + xPlusGap, Ly, Lz}};
+    return s;
+  }
+  static SimulationConfig config() {
+    SimulationConfig cfg;
+    cfg.walls.mode = WallMode::Fixed;
+    return cfg;
+  }
+};
+
+// Proves: the observables of the hand-built row are the answers worked out by hand (not by the
+// engine's formulas). F = kn delta on every contact.
+//  - Love-Weber stress sigma = (1/V) sum_c f_c n_c (x) l_c. Along x the branch vectors of the chain add up
+//    to the wall separation: two wall half-branches r - delta plus two centre distances d - delta make
+//    3 d - 4 delta = L_x, all carrying F, so sigma_xx = F L_x / V = F / (L_y L_z): the force per area of
+//    the x walls. Along y (and z) three wall contacts, branch r - delta each: sigma_yy = sigma_zz =
+//    3 F (r - delta) / V. Every contact's normal is along an axis and its branch along the same axis, so
+//    the off-diagonal components are 0.
+//  - Wall stresses (force / face area): x walls F / (L_y L_z), y- 3 F / (L_x L_z), z- 3 F / (L_x L_y),
+//    y+ and z+ 0.
+//  - Packing fraction 3 (pi/6) d^3 / V; coordination 2 x 2 sphere-sphere contacts / 3 spheres = 4/3.
+//  - Rattlers (fewer than 4 contacts, walls included, removed iteratively): each sphere has exactly 4
+//    (end spheres: x wall, neighbour, y-, z-; middle: two neighbours, y-, z-), so none, and the
+//    non-rattlers' coordination is 4. With the x+ wall moved off, sphere 3 has 3 contacts and is a
+//    rattler; removing it leaves sphere 2 with 3, then sphere 1 with 3: all three are rattlers, found
+//    only by iterating (one pass finds one).
+//  - Unbalanced force: along x each sphere is balanced (equal overlaps), along y and z each is pushed
+//    by F with nothing opposite: |net| = sqrt(2) F on every sphere, the mean contact force is F, the
+//    ratio sqrt(2).
+//  - Energy: 10 contacts of 1/2 kn delta^2, no kinetic energy.
+TEST(HandBuiltRow, ObservablesAreTheAnswersWorkedOutByHand) {
+  const SimulationConfig cfg = Row::config();
+  Simulation sim(Row::sample(), cfg);
+  const Observables o = sim.observables();
+  const double kn = cfg.material.kn, F = kn * Row::delta;
+  const double Lx = Row::Lx, Ly = Row::Ly, Lz = Row::Lz, V = Lx * Ly * Lz;
+  const double tol = 1e-12;
+  EXPECT_NEAR(o.volume, V, tol * V);
+  EXPECT_NEAR(o.stress[0][0], F * Lx / V, tol * F);
+  EXPECT_NEAR(o.stress[0][0], F / (Ly * Lz), tol * F);
+  EXPECT_NEAR(o.stress[1][1], 3 * F * (Row::r - Row::delta) / V, tol * F);
+  EXPECT_NEAR(o.stress[2][2], 3 * F * (Row::r - Row::delta) / V, tol * F);
+  for (int p = 0; p < 3; ++p)
+    for (int q = 0; q < 3; ++q)
+      if (p != q) {
+        EXPECT_EQ(o.stress[p][q], 0.0) << p << q;
+      }
+  EXPECT_NEAR(o.meanStress, (F / (Ly * Lz) + 6 * F * (Row::r - Row::delta) / V) / 3, tol * F);
+  const double wallExpected[6] = {F / (Ly * Lz), F / (Ly * Lz), 3 * F / (Lx * Lz), 0, 3 * F / (Lx * Ly), 0};
+  for (int w = 0; w < 6; ++w) EXPECT_NEAR(o.wallStress[w], wallExpected[w], tol * F) << wallName(w);
+  EXPECT_NEAR(o.packingFraction, 3 * M_PI / 6 / V, tol);
+  EXPECT_EQ(o.spheres, 3);
+  EXPECT_EQ(o.contacts, 2);
+  EXPECT_EQ(o.wallContacts, 8);
+  EXPECT_DOUBLE_EQ(o.coordination, 4.0 / 3.0);
+  EXPECT_EQ(o.rattlers, 0);
+  EXPECT_DOUBLE_EQ(o.coordinationNonRattler, 4.0);
+  EXPECT_NEAR(o.meanContactForce, F, tol * F);
+  EXPECT_NEAR(o.unbalancedForce, std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(o.energy.elasticNormal, 10 * 0.5 * kn * Row::delta * Row::delta, tol * F);
+  EXPECT_EQ(o.energy.kinetic(), 0.0);
+  EXPECT_EQ(o.kineticRatio, 0.0);
+  report("row.unbalancedForce", o.unbalancedForce);
+  report("row.stressXX", o.stress[0][0]);
+
+  // The x+ wall moved off the last sphere: the rattlers cascade along the row.
+  Simulation loose(Row::sample(0.1), cfg);
+  const Observables l = loose.observables();
+  EXPECT_EQ(l.contacts, 2);
+  EXPECT_EQ(l.wallContacts, 7);
+  EXPECT_EQ(l.rattlers, 3);
+  EXPECT_EQ(l.coordinationNonRattler, 0.0);
+  EXPECT_DOUBLE_EQ(l.coordination, 4.0 / 3.0);
 }
 
 class RelaxedLetterSample : public ::testing::Test {
@@ -132,11 +219,14 @@ TEST_F(RelaxedLetterSample, ElastonEnergiesAreHalfKnOverlapSquaredAndSumToTheLed
   EXPECT_LT(maxDashShare, 1e-2);
 }
 
-// Proves: the scalar observables are what their documentation says, recomputed from the snapshot and
-// the state: Love-Weber stress (1/V) sum f n (x) l, its mean, packing fraction, wall stresses (force on
-// the wall / face area), mean contact force, unbalanced-force ratio, and the kinetic-energy ratio of
-// the load-bearing spheres and walls (the rattlers' kinetic energy left out and reported apart).
-TEST_F(RelaxedLetterSample, ScalarObservablesRecomputed) {
+// Proves: on a large relaxed packing, the scalar observables agree with their documented definitions
+// evaluated on the snapshot and the state: Love-Weber stress (1/V) sum f n (x) l, its mean, packing
+// fraction, wall stresses (force on the wall / face area), mean contact force, unbalanced-force ratio,
+// and the kinetic-energy ratio of the load-bearing spheres and walls (the rattlers' kinetic energy left
+// out and reported apart). This is a consistency check, not an independent one: it applies the same
+// formulas as the engine to the same data (the row above checks them against answers worked out by
+// hand). It does tie the observables to the snapshot's elastons and positions and to the walls' state.
+TEST_F(RelaxedLetterSample, ScalarObservablesAgreeWithTheirDefinitions) {
   const auto snap = sim_->snapshot();
   const Observables& o = snap->observables;
   std::array<std::array<double, 3>, 3> lw{};
@@ -153,7 +243,8 @@ TEST_F(RelaxedLetterSample, ScalarObservablesRecomputed) {
   EXPECT_NEAR(o.meanStress, (lw[0][0] + lw[1][1] + lw[2][2]) / 3, 1e-12 * o.meanStress);
   EXPECT_NEAR(o.meanContactForce, sumF / static_cast<double>(snap->elastons.size()),
               1e-12 * o.meanContactForce);
-  EXPECT_NEAR(o.volume, o.box.volume(), 1e-12 * o.volume);
+  const auto& wp = sim_->state().walls.position;  // walls x-, x+, y-, y+, z-, z+
+  EXPECT_NEAR(o.volume, (wp[1] - wp[0]) * (wp[3] - wp[2]) * (wp[5] - wp[4]), 1e-12 * o.volume);
   double vs = 0;
   for (double r : snap->radii) vs += 4.0 / 3.0 * M_PI * r * r * r;
   EXPECT_NEAR(o.packingFraction, vs / o.volume, 1e-12);

@@ -224,6 +224,8 @@ TEST_F(Workbench, ChangingThePressureLiveChangesTheFittedBeta) {
   rebuildAt(5, 0.8);
   runToEquilibrium();
   const double b1 = beta();
+  const auto fit1 = w->shownFits()->energyModels;
+  const auto n1 = w->shownFits()->contacts;
   const auto gen = w->shownFrame()->status.generation;
   const double p1 = w->shownFrame()->status.pressure;
   const auto step1 = w->shownFrame()->status.step;
@@ -241,8 +243,20 @@ TEST_F(Workbench, ChangingThePressureLiveChangesTheFittedBeta) {
   EXPECT_EQ(w->shownFrame()->status.generation, gen);
   EXPECT_NEAR(w->shownFrame()->status.meanStress, 10 * p1, 0.05 * 10 * p1);
   const double b2 = beta();
-  // Linear springs: E ~ F^2 / Kn ~ p^2, so beta (~ 1/<E>) falls by about 100.
-  EXPECT_LT(b2, 0.2 * b1) << "beta " << b1 << " at p = " << p1 << ", " << b2 << " at " << 10 * p1;
+  const auto fit2 = w->shownFits()->energyModels;
+  // Linear springs: F ~ p at a fixed contact network and E = F^2 / (2 Kn) ~ p^2, so beta (~ 1/<E>) falls
+  // by about 100 for 10x the pressure: the exponent log(b1 / b2) / log(10) is 2. Measured on this sample
+  // (p 1 -> 10, 259 -> 272 contacts): 1.947. The fits' standard errors (BE ML, ~8%) give +-0.05 on it,
+  // an upper bound (both fits see the same packing, so their errors are correlated); the extra contacts
+  // share the load and account for most of the shortfall (-2 log10(272 / 259) = -0.04). Asserted to
+  // +-0.15 (3 sigma): E ~ p (exponent 1) or E ~ p^1.5 fails.
+  const double exponent = std::log(b1 / b2) / std::log(10.0);
+  const double exponentError =
+      std::hypot(fit1.boseEinstein.betaError / b1, fit2.boseEinstein.betaError / b2) / std::log(10.0);
+  std::printf("beta %g +- %g at p = %g (%zu contacts), %g +- %g at %g (%zu): exponent %.4f +- %.4f\n", b1,
+              fit1.boseEinstein.betaError, p1, n1, b2, fit2.boseEinstein.betaError, 10 * p1,
+              w->shownFits()->contacts, exponent, exponentError);
+  EXPECT_NEAR(exponent, 2.0, 0.15) << "beta " << b1 << " at p = " << p1 << ", " << b2 << " at " << 10 * p1;
 }
 
 TEST_F(Workbench, ChangingTheThinningRebuildsTheSampleWithTheExpectedSpheres) {

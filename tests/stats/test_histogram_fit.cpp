@@ -16,8 +16,10 @@ namespace es = elaston::stats;
 
 namespace {
 
-// A noise-free "sample": the n quantiles at (i + 1/2)/n. Every bin holds its expected count to +-1, so
-// a correct fit must return the law's parameters to ~1/n (an analytic case for the fitting machinery).
+// A noise-free "sample": the n quantiles at (i + 1/2)/n. Every bin holds its expected count to +-1 (a bin
+// edge falls between two quantiles), far below the Poisson noise sqrt(count) of a real sample, so a
+// correct fit must return the law's parameters well inside its own error bars (an analytic case for the
+// fitting machinery).
 template <class Law>
 std::vector<double> quantileSample(const Law& law, std::size_t n) {
   std::vector<double> v(n);
@@ -35,11 +37,16 @@ TEST(HistogramFit, NoiseFreeHistogramGivesBackTheParameters) {
   ho.hi = 2.0;
   const auto f = es::fitHistogram(es::Histogram::fromData(e, ho), es::ModelKind::BoseEinstein);
   ASSERT_TRUE(f.ok) << f.message;
-  EXPECT_NEAR(f.beta, 5.13, 2e-3 * 5.13);
-  EXPECT_NEAR(f.mu, -0.0056, 0.02 * 0.0056);
-  EXPECT_NEAR(f.amplitude, 1.0, 1e-3);
-  EXPECT_LT(f.chi2PerDof, 0.05);  // no Poisson noise at all
-  EXPECT_GT(f.rSquared, 0.99999);
+  // Measured (n = 2e5, 60 bins; deterministic): beta 4.6e-5 and mu 1.4e-4 relative, A - 1 = -2.4e-6,
+  // chi2/dof = 0.0037 (the +-1 against the Poisson noise; a Poisson sample would give 1), R^2 = 1 - 2.5e-9.
+  // The fit's own standard errors for this n are 1.9e-4 (beta) and 1.3e-3 (mu) relative. Asserted with
+  // a margin of 4-8 over the measured values: data drawn with beta 5e-4 or mu 3e-3 off fail (the former
+  // tolerances, 2e-3 and 2e-2, passed both).
+  EXPECT_NEAR(f.beta, 5.13, 3e-4 * 5.13);
+  EXPECT_NEAR(f.mu, -0.0056, 1e-3 * 0.0056);
+  EXPECT_NEAR(f.amplitude, 1.0, 1.5e-5);
+  EXPECT_LT(f.chi2PerDof, 0.015);  // no Poisson noise at all
+  EXPECT_GT(f.rSquared, 1 - 1e-8);
   // The letter's proportionality constant C = A beta^(3/2) / (Gamma(3/2) Li_{3/2}(e^{beta mu})).
   const double c =
       f.amplitude * std::pow(f.beta, 1.5) / (0.88622692545275801365 * es::polylogNegExp(1.5, -f.beta * f.mu));
