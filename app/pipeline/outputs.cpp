@@ -140,8 +140,10 @@ std::vector<Row> rowsOf(const stats::SampleAnalysis& pooled, const PressureExtra
                 {"C", L.forceFit.letterAmplitude, L.forceFit.letterAmplitudeError}};
     r.r2 = L.forceFit.rSquared;
     r.ok = L.forceFit.ok;
-    r.note = "weighted NLLS on the force histogram (" + std::to_string(L.forceFit.binsUsed) +
-             " bins); energy histogram with beta, mu fixed: R2 = " + brief(L.energyFit.rSquared) +
+    r.note = "weighted NLLS on the force histogram (" + std::to_string(L.forceFit.binsUsed) + " bins); " +
+             (!L.forceFit.ok   ? std::string("energy histogram step not run (the force fit is not usable)")
+              : L.energyFit.ok ? "energy histogram with beta, mu fixed: R2 = " + brief(L.energyFit.rSquared)
+                               : "energy histogram with beta, mu fixed: " + L.energyFit.message) +
              (L.forceFit.message.empty() ? "" : "; " + L.forceFit.message);
     rows.push_back(r);
   };
@@ -270,6 +272,14 @@ Laws lawsOf(const stats::ModelComparison& ml) {
   return L;
 }
 
+// What distinguishes figures of the same data: their axes.
+std::string axesWords(AxisScale xs, AxisScale ys) {
+  if (xs == AxisScale::Linear && ys == AxisScale::Linear) return "linear axes";
+  if (xs == AxisScale::Linear) return "lin-log axes (log P)";
+  if (ys == AxisScale::Linear) return "log-lin axes (log F)";
+  return "log-log axes";
+}
+
 const char* kData = "#1f4e9c";
 const char* kBe = "#d62728";
 const char* kMb = "#2a9d3a";
@@ -278,7 +288,7 @@ NamedFigure forceFigure(const std::string& name, const std::vector<double>& forc
                         AxisScale xs, AxisScale ys, const std::string& label, int w, int h) {
   NamedFigure f;
   f.name = name;
-  f.spec.title = "Contact-force distribution" + label;
+  f.spec.title = "Contact-force distribution, " + axesWords(xs, ys) + label;
   f.spec.xLabel = "normal contact force F";
   f.spec.yLabel = "P(F)";
   f.spec.xScale = xs;
@@ -307,7 +317,7 @@ NamedFigure energyFigure(const std::string& name, const std::vector<double>& ene
                          AxisScale scale, const std::string& label, int w, int h) {
   NamedFigure f;
   f.name = name;
-  f.spec.title = "Elaston energy distribution" + label;
+  f.spec.title = "Elaston energy distribution, " + axesWords(scale, scale) + label;
   f.spec.xLabel = "elaston energy E = Kn delta^2 / 2";
   f.spec.yLabel = "P(E)";
   f.spec.xScale = f.spec.yScale = scale;
@@ -358,8 +368,8 @@ std::vector<NamedFigure> studyFigures(const Experiment& e, const StudyAnalysis& 
   const auto& P = a.ensemble.pressures;
   if (P.empty()) return v;
   const std::size_t top = P.size() - 1;
-  const std::string label =
-      ", p = " + figureNumber(P[top].pressure) + " (" + std::to_string(P[top].samples) + " samples)";
+  const std::string label = ", p = " + figureNumber(P[top].pressure) + " (" + std::to_string(P[top].samples) +
+                            (P[top].samples == 1 ? " sample)" : " samples)");
   v = forceAndEnergyFigures(a.extras[top].energies, a.extras[top].forces, P[top].pooled.ml, a.kn, label, w,
                             h);
 

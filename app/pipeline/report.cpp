@@ -38,52 +38,199 @@ std::string pm(double v, double e) {
   if (const auto at = s.find(plusMinus); at != std::string::npos) s.replace(at, plusMinus.size(), "&plusmn;");
   return s;
 }
+
+// "1 sample", "2 samples".
+std::string plural(std::size_t n, const std::string& word) {
+  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+}
+
+// A bootstrap p-value: at 1/(R+1) (no replica as far from its law as the data) it is the floor of what R
+// replicas resolve, reported as "p < 1/(R+1)" (rounded up, so the bound holds).
+std::string bootstrapP(const stats::GoodnessOfFitTest& t) {
+  if (!t.ok) return "not computed (" + esc(t.message) + ")";
+  const double floor = 1.0 / static_cast<double>(t.replicas + 1);
+  if (!(t.pValue > floor * (1 + 1e-9))) {
+    const double unit = std::pow(10.0, std::floor(std::log10(floor)) - 1);
+    char b[32];
+    std::snprintf(b, sizeof b, "%.2g", std::ceil(floor / unit * (1 - 1e-12)) * unit);
+    return std::string("p &lt; ") + b;
+  }
+  return "p = " + brief(t.pValue);
+}
+
+// The letter's procedure on our contacts, law by law, over the fitted pressures: R^2 as found, how many
+// fits are not usable and why, and what R^2 can say on these data.
+std::string letterProcedureHtml(const StudyAnalysis& a, const std::vector<std::size_t>& fitted) {
+  const auto& P = a.ensemble.pressures;
+  const std::size_t n = fitted.size();
+  struct Law {
+    std::string name;
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    std::size_t ok = 0, failed = 0, notRun = 0;
+    std::vector<double> undetermined;  // R^2 of converged fits whose parameters are not determined
+  };
+  Law be, mb;
+  be.name = "BE";
+  mb.name = "MB";
+  std::size_t muBelow = 0, both = 0, beHigher = 0;
+  auto tally = [](Law& L, const stats::HistogramFit& f) {
+    if (f.ok) {
+      ++L.ok;
+      if (std::isfinite(f.rSquared)) L.lo = std::min(L.lo, f.rSquared), L.hi = std::max(L.hi, f.rSquared);
+    } else if (f.message.empty()) {
+      ++L.notRun;
+    } else if (std::isfinite(f.rSquared)) {
+      L.undetermined.push_back(f.rSquared);  // converged (R^2 computed), parameters not determined
+    } else {
+      ++L.failed;
+    }
+  };
+  for (std::size_t i : fitted) {
+    const auto& B = P[i].pooled.letterBe.forceFit;
+    const auto& M = P[i].pooled.letterMb.forceFit;
+    tally(be, B);
+    tally(mb, M);
+    if (B.ok && std::isfinite(B.mu) && std::isfinite(B.muError) && B.mu < -2 * B.muError) ++muBelow;
+    if (B.ok && M.ok && std::isfinite(B.rSquared) && std::isfinite(M.rSquared)) {
+      ++both;
+      beHigher += B.rSquared > M.rSquared;
+    }
+  }
+  auto lawText = [&](const Law& L) {
+    std::string t = L.name + ": ";
+    if (L.ok == 0)
+      t += n == 1 ? "no usable fit" : "no usable fit at any of the " + plural(n, "pressure");
+    else if (L.lo > L.hi)
+      t += "usable at " + std::to_string(L.ok) + " of " + plural(n, "pressure") +
+           " (R<sup>2</sup> not finite)";
+    else
+      t += "R<sup>2</sup> " +
+           (L.lo == L.hi ? "= " + brief(L.lo) : "from " + brief(L.lo) + " to " + brief(L.hi)) + " (" +
+           std::to_string(L.ok) + " of " + plural(n, "pressure") + ")";
+    std::vector<std::string> why;
+    if (!L.undetermined.empty()) {
+      std::string r2;
+      for (double r : L.undetermined) r2 += (r2.empty() ? "" : ", ") + brief(r);
+      why.push_back("at " + std::to_string(L.undetermined.size()) +
+                    " it converged but its parameters are not determined (an error not finite, or above 10 "
+                    "times its value; R<sup>2</sup> " +
+                    r2 + ")");
+    }
+    if (L.failed) why.push_back("at " + std::to_string(L.failed) + " it did not converge");
+    if (L.notRun)
+      why.push_back("at " + std::to_string(L.notRun) + " it could not be run (too few histogram bins)");
+    for (std::size_t k = 0; k < why.size(); ++k)
+      t += (k > 0       ? ", "
+            : L.ok == 0 ? " (ok = 0 in fits.csv): "
+                        : "; at the others, ok = 0 in fits.csv: ") +
+           why[k];
+    return t + ".";
+  };
+  std::string h =
+      "The letter's own procedure (weighted least squares on the force histogram) on our contacts: " +
+      lawText(be) + " " + lawText(mb);
+  if (be.ok)
+    h += " The BE fit gives a mu more than 2 standard errors below 0 at " + std::to_string(muBelow) +
+         " of the " + plural(be.ok, "pressure") + " where it is usable.";
+  if (be.ok == n && mb.ok == n && be.lo <= be.hi && mb.lo <= mb.hi && std::min(be.lo, mb.lo) >= 0.99)
+    h += " Both laws reach R<sup>2</sup> &ge; 0.99 at every pressure, so R<sup>2</sup> does not discriminate "
+         "between them here.";
+  else if (both)
+    h += " Where both fits are usable (" + plural(both, "pressure") +
+         "), BE has the higher R<sup>2</sup> at " + std::to_string(beHigher) + ".";
+  return h + " The table below gives R<sup>2</sup> for both laws.";
+}
 }  // namespace
+
+bool pressureFitted(const stats::PressureAnalysis& p) {
+  return p.pooled.ok;
+}
+
+std::size_t fittedPressureCount(const StudyAnalysis& a) {
+  std::size_t n = 0;
+  for (const auto& p : a.ensemble.pressures) n += pressureFitted(p) ? 1 : 0;
+  return n;
+}
+
+std::string notFittedReason(const stats::PressureAnalysis& p) {
+  std::string s = plural(p.pooled.contacts, "contact") + " with E > 0";
+  if (p.pooled.droppedZeroEnergies)
+    s += " (" + std::to_string(p.pooled.droppedZeroEnergies) + " at E = 0 left out)";
+  s += " from " + plural(p.samples, "sample");
+  if (p.pooled.contacts < stats::kMinMlSamples)
+    s += "; the unbinned fits need at least " + std::to_string(stats::kMinMlSamples);
+  else if (!p.pooled.message.empty())
+    s += "; " + p.pooled.message;
+  return s;
+}
 
 std::string verdictHtml(const StudyAnalysis& a) {
   const auto& P = a.ensemble.pressures;
-  std::size_t n = 0, atBound = 0, degenerate = 0, beBest = 0, mbBest = 0, gammaBest = 0, letterMuOk = 0,
-              fl = 0;
+  std::vector<std::size_t> fitted, left;
+  for (std::size_t i = 0; i < P.size(); ++i) (pressureFitted(P[i]) ? fitted : left).push_back(i);
+  const std::size_t n = fitted.size();
+  auto leftOut = [&] {
+    std::string h = "<ul>\n";
+    for (std::size_t i : left) {
+      h += "<li>p = " + brief(P[i].pressure) + ": " + esc(notFittedReason(P[i]));
+      if (!P[i].pooled.letterMessage.empty()) h += "; " + esc(P[i].pooled.letterMessage);
+      h += ".</li>\n";
+    }
+    return h + "</ul>\n";
+  };
+  if (n == 0) {
+    // Nothing to judge: say what there was and what is needed, and draw no conclusion.
+    return "<p><b>Nothing could be fitted</b>: " +
+           std::string(P.size() == 1 ? "the one pressure has no usable fit"
+                                     : "none of the " + plural(P.size(), "pressure") + " has a usable fit") +
+           ", so this run draws no verdict on the letter's claim and names no law.</p>\n" + leftOut() +
+           "<p>More contacts per pressure come from larger samples (<code>sample.lx</code>, "
+           "<code>sample.ly</code>, "
+           "<code>sample.lz</code>, <code>sample.keep</code>) or more samples per pressure "
+           "(<code>sweep.samples</code>).</p>";
+  }
+  // Every count below is over the fitted pressures only.
+  const std::string ofN =
+      " of " + (left.empty() ? plural(n, "pressure")
+                             : std::to_string(n) + (n == 1 ? " fitted pressure" : " fitted pressures"));
+  std::size_t atBound = 0, degenerate = 0, beBest = 0, mbBest = 0, gammaBest = 0, supportive = 0, fl = 0;
   std::map<std::string, std::size_t> forceBest;
-  double minW = 1, maxW = 0;
-  for (std::size_t i = 0; i < P.size(); ++i) {
+  double minW = HUGE_VAL, maxW = -HUGE_VAL;
+  for (std::size_t i : fitted) {
     const auto& ml = P[i].pooled.ml;
-    if (!P[i].pooled.ok) continue;
-    ++n;
     atBound += ml.boseEinstein.atBoundary;
     degenerate += ml.boseEinstein.degenerateToMB;
     beBest += ml.bestByAicc == stats::ModelKind::BoseEinstein;
     mbBest += ml.bestByAicc == stats::ModelKind::MaxwellBoltzmann;
     gammaBest += ml.bestByAicc == stats::ModelKind::Gamma;
+    supportive += ml.bestByAicc == stats::ModelKind::BoseEinstein && !ml.boseEinstein.atBoundary &&
+                  !ml.boseEinstein.degenerateToMB;
     for (auto& sc : ml.scores)
       if (sc.model == stats::ModelKind::BoseEinstein && std::isfinite(sc.akaikeWeight))
         minW = std::min(minW, sc.akaikeWeight), maxW = std::max(maxW, sc.akaikeWeight);
-    const auto& L = P[i].pooled.letterBe.forceFit;
-    // The letter's mu is finite and negative, more than 2 sigma from 0.
-    if (L.ok && std::isfinite(L.mu) && std::isfinite(L.muError) && L.mu < -2 * L.muError) ++letterMuOk;
     if (i < a.extras.size() && a.extras[i].forceLaws.ok) {
       ++fl;
       ++forceBest[stats::toString(a.extras[i].forceLaws.bestByAicc)];
     }
   }
   std::string h = "<ul>\n";
-  h += "<li>Unbinned maximum likelihood: at " + std::to_string(atBound) + " of " + std::to_string(n) +
-       " pressures the Bose-Einstein fit of the energies runs to its bound mu &rarr; 0&minus; (mu = 0 is the "
+  if (!left.empty())
+    h += "<li>Left out: " + std::to_string(left.size()) + " of " + plural(P.size(), "pressure") +
+         (left.size() == 1 ? " has" : " have") + " no usable fit; the statements below count the " +
+         std::to_string(n) + (n == 1 ? " fitted pressure" : " fitted pressures") + " only." + leftOut() +
+         "</li>\n";
+  h += "<li>Unbinned maximum likelihood: at " + std::to_string(atBound) + ofN +
+       " the Bose-Einstein fit of the energies runs to its bound mu &rarr; 0&minus; (mu = 0 is the "
        "largest value the law allows); at " +
        std::to_string(degenerate) + " it runs to the Maxwell-Boltzmann limit mu &rarr; &minus;&infin;. ";
-  if (atBound == n && n > 0)
+  if (atBound == n)
     h += "The data do not support a finite negative mu such as the letter's &minus;0.0056 &plusmn; 0.0009.";
   h += "</li>\n<li>Preferred energy law by AICc (BE, MB, free-shape gamma): BE at " + std::to_string(beBest) +
-       ", MB at " + std::to_string(mbBest) + ", gamma at " + std::to_string(gammaBest) + " of " +
-       std::to_string(n) + " pressures; the Akaike weight of BE ranges from " + brief(minW) + " to " +
-       brief(maxW) + ".</li>\n";
-  h += "<li>The letter's own procedure (weighted least squares on the force histogram) on our contacts gives "
-       "a "
-       "mu more than 2 standard errors below 0 at " +
-       std::to_string(letterMuOk) + " of " + std::to_string(n) +
-       " pressures. Its R<sup>2</sup> is close to 1 whatever the law, so it does not discriminate between "
-       "laws "
-       "(the table below gives it for BE and MB).</li>\n";
+       ", MB at " + std::to_string(mbBest) + ", gamma at " + std::to_string(gammaBest) + ofN;
+  if (minW <= maxW)
+    h += minW == maxW ? "; the Akaike weight of BE is " + brief(minW)
+                      : "; the Akaike weight of BE ranges from " + brief(minW) + " to " + brief(maxW);
+  h += ".</li>\n<li>" + letterProcedureHtml(a, fitted) + "</li>\n";
   if (fl) {
     h += "<li>Force laws (f = F/&lt;F&gt;, maximum likelihood, AICc): preferred ";
     bool first = true;
@@ -91,16 +238,34 @@ std::string verdictHtml(const StudyAnalysis& a) {
       h += (first ? "" : ", ") + name + " at " + std::to_string(k);
       first = false;
     }
-    h += " of " + std::to_string(fl) + " pressures.</li>\n";
+    h += " of " + plural(fl, "pressure") + " where they could be compared.</li>\n";
   }
-  h += "</ul>\n<p>" +
-       std::string(
-           beBest == n && atBound < n
-               ? "On these data the Bose-Einstein law is preferred at every pressure."
-               : "On these data the Bose-Einstein law, as the letter states it (finite negative mu), is not "
-                 "borne out: where BE fits, it does so at its mu = 0 boundary, and other laws are preferred "
-                 "at the pressures listed above.") +
-       " These statements are computed from the fits of this run, not written in advance.</p>";
+  h += "</ul>\n<p>";
+  const std::string letterLaw =
+      "the Bose-Einstein law as the letter states it (preferred, with a finite negative mu)";
+  if (supportive == n) {
+    h += "On these data " + letterLaw + " is borne out at " +
+         (n == 1 ? "the fitted pressure" : "every fitted pressure") +
+         ": AICc prefers BE, and its mu is neither at the bound 0&minus; nor at the MB limit.";
+  } else {
+    h += "On these data " + letterLaw + " is not borne out at " +
+         (supportive == 0
+              ? std::string(n == 1 ? "the fitted pressure"
+                                   : "any of the " + std::to_string(n) + " fitted pressures")
+              : std::to_string(n - supportive) + ofN + " (it holds at " + std::to_string(supportive) + ")") +
+         ":";
+    std::string why;
+    auto add = [&](std::size_t k, const std::string& what) {
+      if (k) why += (why.empty() ? " " : "; ") + std::string("at ") + std::to_string(k) + " " + what;
+    };
+    add(atBound, "the BE fit's mu is at its bound 0&minus;");
+    add(degenerate, "BE reduces to its MB limit");
+    add(mbBest, "AICc prefers MB");
+    add(gammaBest, "AICc prefers the gamma law");
+    h += why + ".";
+  }
+  h += " These statements are computed from the fits of this run (" + std::to_string(n) + " of " +
+       plural(P.size(), "pressure") + " fitted), not written in advance.</p>";
   return h;
 }
 
@@ -135,7 +300,7 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
   for (auto& r : sweep.records) secs += r.wallSeconds, steps += r.steps;
   h += "<p>Program " ELASTON_VERSION ", written " +
        QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString() + ". " +
-       std::to_string(sweep.records.size()) + " samples (" + std::to_string(a.used.size()) +
+       plural(sweep.records.size(), "sample") + " (" + std::to_string(a.used.size()) +
        " at static equilibrium and analysed, " + std::to_string(a.excluded.size()) + " excluded); " +
        std::to_string(steps) + " steps, " + brief(secs) +
        " s of simulation in all. Every parameter is in <code>experiment.json</code>; one row per sample in "
@@ -154,25 +319,44 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
       "state the pressure of that figure (a mean elaston energy of about 0.18 suggests p of order 50 at d = "
       "1, "
       "Kn = 1e4: an inference). Below, per pressure: the letter's procedure on our pooled contacts (weighted "
-      "least squares on the force histogram), the unbinned maximum-likelihood fit of the energies, and which "
-      "energy law the data prefer.</p>\n";
+      "least squares on the force histogram: BE's beta and mu, and R<sup>2</sup> for BE and for MB), the "
+      "unbinned maximum-likelihood fit of the energies, and which energy law the data prefer. A "
+      "least-squares fit that did not converge or whose parameters are not determined (ok = 0 in "
+      "<code>fits.csv</code>) shows no value.</p>\n";
   h += "<table><tr><th>p</th><th>samples</th><th>contacts</th><th>beta (letter's procedure)</th>"
-       "<th>mu (letter's procedure)</th><th>R<sup>2</sup></th><th>beta (ML)</th><th>mu (ML)</th>"
+       "<th>mu (letter's procedure)</th><th>R<sup>2</sup> (BE)</th><th>R<sup>2</sup> (MB)</th><th>beta "
+       "(ML)</th><th>mu (ML)</th>"
        "<th class=l>preferred energy law (AICc)</th><th class=l>beta against the letter's 5.13</th></tr>\n";
   h += "<tr><td>letter</td><td>8</td><td>&ndash;</td><td>5.13 &plusmn; 0.12</td><td>&minus;0.0056 &plusmn; "
-       "0.0009</td><td>0.999</td><td>&ndash;</td><td>&ndash;</td><td class=l>BE "
+       "0.0009</td><td>0.999</td><td>&ndash;</td><td>&ndash;</td><td>&ndash;</td><td class=l>BE "
        "(claimed)</td><td></td></tr>\n";
+  // R^2 of a least-squares fit: its value when usable; a converged fit with undetermined parameters keeps
+  // its R^2 with that said; a fit that failed or was not run, why.
+  auto r2Cell = [](const stats::HistogramFit& f) -> std::string {
+    if (f.ok) return brief(f.rSquared);
+    if (f.message.empty()) return "not run";
+    if (std::isfinite(f.rSquared)) return brief(f.rSquared) + " (parameters not determined)";
+    return "did not converge";
+  };
   for (const auto& p : P) {
     const auto& L = p.pooled.letterBe.forceFit;
     const auto& b = p.pooled.ml.boseEinstein;
-    std::string muMl =
-        b.atBoundary ? "0&minus; (at bound; &gt; " + brief(b.muLowerLimit95) + ")" : pm(b.mu, b.muError);
+    const bool ml = pressureFitted(p);
+    std::string muMl = !ml            ? "&ndash;"
+                       : b.atBoundary ? "0&minus; (at bound; &gt; " + brief(b.muLowerLimit95) + ")"
+                                      : pm(b.mu, b.muError);
+    std::string muLetter = !L.ok              ? "&ndash;"
+                           : L.muAtBound      ? "0&minus; (at bound)"
+                           : L.degenerateToMB ? "&rarr; &minus;&infin; (MB limit)"
+                                              : pm(L.mu, L.muError);
     h += "<tr><td>" + brief(p.pressure) + "</td><td>" + std::to_string(p.samples) + "</td><td>" +
-         std::to_string(p.pooled.contacts) + "</td><td>" + pm(L.beta, L.betaError) + "</td><td>" +
-         pm(L.mu, L.muError) + "</td><td>" + brief(L.rSquared) + "</td><td>" + pm(b.beta, b.betaError) +
-         "</td><td>" + muMl + "</td><td class=l>" +
-         (p.pooled.ok ? stats::toString(p.pooled.ml.bestByAicc) : "&ndash;") + "</td><td class=l>" +
-         compareWithLetter(L.beta, L.betaError, LetterValues::beta, LetterValues::betaError) + "</td></tr>\n";
+         std::to_string(p.pooled.contacts) + "</td><td>" + (L.ok ? pm(L.beta, L.betaError) : "&ndash;") +
+         "</td><td>" + muLetter + "</td><td>" + r2Cell(L) + "</td><td>" + r2Cell(p.pooled.letterMb.forceFit) +
+         "</td><td>" + (ml ? pm(b.beta, b.betaError) : "&ndash;") + "</td><td>" + muMl + "</td><td class=l>" +
+         (ml ? stats::toString(p.pooled.ml.bestByAicc) : "&ndash;") + "</td><td class=l>" +
+         (L.ok ? compareWithLetter(L.beta, L.betaError, LetterValues::beta, LetterValues::betaError)
+               : "not available (no usable fit)") +
+         "</td></tr>\n";
   }
   h += "</table>\n";
   h +=
@@ -184,10 +368,17 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
   h += "<h2>Model comparison</h2>\n";
   for (std::size_t i = 0; i < P.size(); ++i) {
     h += "<h3>p = " + brief(P[i].pressure) + "</h3>\n<p class=verdict><b>Energies:</b> " +
-         esc(P[i].pooled.ml.summary) + "</p>\n";
+         (pressureFitted(P[i]) ? esc(P[i].pooled.ml.summary) : "not fitted: " + esc(notFittedReason(P[i]))) +
+         "</p>\n";
     const auto& fl = a.extras[i].forceLaws;
     if (fl.ok) {
-      h += "<p class=verdict><b>Forces:</b> " + esc(fl.verdict) + "</p>\n";
+      // The tail's numbers are given below, rounded like every value with an error here (withError); the
+      // comparison's own text rounds them otherwise, so its tail sentence is left out.
+      std::string verdict = fl.verdict;
+      if (const auto at = verdict.find(" Tail (apart from the table");
+          fl.tailFitted && at != std::string::npos)
+        verdict.erase(at);
+      h += "<p class=verdict><b>Forces:</b> " + esc(verdict) + "</p>\n";
       h += "<table><tr><th class=l>force law (f = F/&lt;F&gt;)</th><th>k</th><th class=l>parameters</th>"
            "<th>ln L</th><th>AICc</th><th>&Delta;AICc</th><th>BIC</th><th>Akaike "
            "weight</th><th>KS</th></tr>\n";
@@ -202,8 +393,8 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
       }
       h += "</table>\n";
       if (fl.tailFitted)
-        h += "<p>Tail above f = " + brief(fl.tail.threshold) + " (" + std::to_string(fl.tail.nTail) +
-             " contacts): P ~ exp(&minus;k f<sup>alpha</sup>) with alpha = " +
+        h += "<p>Tail above f = " + brief(fl.tail.threshold) + " (" + plural(fl.tail.nTail, "contact") +
+             "; a conditional law, apart from the table): P ~ exp(&minus;k f<sup>alpha</sup>) with alpha = " +
              pm(fl.tail.alpha, fl.tail.alphaError) + ", k = " + pm(fl.tail.c, fl.tail.cError) +
              ". The BE law predicts a Gaussian tail (alpha &rarr; 2) only asymptotically; compare with the "
              "same "
@@ -213,10 +404,25 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
     }
     const auto& bb = a.extras[i].bootstrapBe;
     const auto& bm = a.extras[i].bootstrapMb;
-    if (bb.ok || bm.ok)
-      h += "<p>Parametric-bootstrap goodness of fit (" + std::to_string(bb.replicas) +
-           " replicas): BE p = " + brief(bb.pValue) + " (KS " + brief(bb.ksObserved) +
-           "), MB p = " + brief(bm.pValue) + " (KS " + brief(bm.ksObserved) + ").</p>\n";
+    if (bb.ok || bm.ok) {
+      const bool same = bb.ok && bm.ok && bb.replicas == bm.replicas;
+      auto one = [&](const char* law, const stats::GoodnessOfFitTest& t) {
+        std::string r = std::string(law) + " " + bootstrapP(t);
+        if (t.ok)
+          r += " (KS " + brief(t.ksObserved) + (same ? "" : ", " + plural(t.replicas, "replica")) + ")";
+        return r;
+      };
+      h += "<p>Parametric-bootstrap goodness of fit" +
+           (same ? " (" + plural(bb.replicas, "replica") + ")" : std::string()) + ": " + one("BE", bb) +
+           ", " + one("MB", bm) + ".";
+      for (const auto* t : {&bb, &bm})
+        if (t->ok && !(t->pValue > (1 + 1e-9) / static_cast<double>(t->replicas + 1))) {
+          h += " p &lt; 1/(R+1): no replica of the fitted law was as far from it as the data, and " +
+               plural(t->replicas, "replica") + " resolve no smaller p.";
+          break;
+        }
+      h += "</p>\n";
+    }
   }
 
   // Ensemble
@@ -232,12 +438,13 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
          "the MB limit, and constant only if beta mu is.</p>\n";
   h += "<table><tr><th>p</th><th>W</th><th>&lt;V&gt;</th><th>beta (pooled ML)</th><th>beta spread over "
        "samples "
-       "(std)</th><th>&lt;E&gt;</th><th>samples with mu at 0&minus;</th></tr>\n";
+       "(std)</th><th>&lt;E&gt; (all contacts pooled)</th><th>samples with mu at 0&minus;</th></tr>\n";
   for (const auto& p : P)
     h += "<tr><td>" + brief(p.pressure) + "</td><td>" + brief(p.work) + "</td><td>" + brief(p.meanVolume) +
          "</td><td>" + pm(p.pooled.ml.boseEinstein.beta, p.pooled.ml.boseEinstein.betaError) + "</td><td>" +
-         brief(p.beta.std) + "</td><td>" + brief(p.meanEnergy.mean) + "</td><td>" +
-         std::to_string(p.samplesMuAtBoundary) + " / " + std::to_string(p.samples) + "</td></tr>\n";
+         (std::isfinite(p.beta.std) ? brief(p.beta.std) : "&ndash;") + "</td><td>" +
+         brief(p.pooled.meanEnergy) + "</td><td>" + std::to_string(p.samplesMuAtBoundary) + " / " +
+         std::to_string(p.samples) + "</td></tr>\n";
   h += "</table>\n";
 
   // Figures

@@ -2,6 +2,7 @@
 // comparisons, and (when DIR/speed_error.csv exists) the speed-against-error study.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,19 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
                        const std::vector<NamedFigure>& figures, const std::vector<std::string>& extraImages,
                        const std::vector<std::string>& notes, const std::string& speedErrorCsv);
 
-/// The verdict on the letter's claim in plain words (an HTML list), computed from the analysis.
+/// Whether a pressure has a usable fit: the unbinned maximum-likelihood fits of its pooled energies ran
+/// (stats::SampleAnalysis::ok of the pool). Only such pressures enter the verdict's counts.
+bool pressureFitted(const stats::PressureAnalysis& p);
+/// How many of the study's pressures have a usable fit.
+std::size_t fittedPressureCount(const StudyAnalysis& a);
+/// Why a pressure has no usable fit, in plain words (not HTML): its contacts with E > 0, from how many
+/// samples, and what the fits need ("7 contacts with E > 0 from 1 sample; the unbinned fits need at
+/// least 10").
+std::string notFittedReason(const stats::PressureAnalysis& p);
+
+/// The verdict on the letter's claim in plain words (HTML), computed from the analysis. Counts are over the
+/// fitted pressures only (the others are listed with notFittedReason); with none fitted it says so and
+/// draws no verdict.
 std::string verdictHtml(const StudyAnalysis& a);
 
 /// In plain words: how far our value is from the letter's, in combined standard errors.

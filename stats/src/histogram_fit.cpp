@@ -25,6 +25,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kXAtBound = 1e-6;
 constexpr double kXDegenerate = 20.0;
 constexpr double kCrit95 = 2.705543454095404;  // one-sided 95% for a parameter on a bound
+// A standard error above this many times its parameter's magnitude: the parameter is not determined.
+constexpr double kMaxRelativeError = 10.0;
 
 double rSquared(const NllsProblem& p, double a, const std::vector<double>& s) {
   double mean = 0.0;
@@ -132,6 +134,29 @@ double constrainedChi2(const NllsProblem& p, double fixedX, int maxIterations) {
   }
 }
 
+// The last word on fitHistogram's ok (histogram_fit.h): a fit has determined its parameters only if the
+// standard error of each one it estimates is a finite number > 0 and, for the scale parameters A and beta
+// (positive by construction), at most kMaxRelativeError times the parameter's magnitude. mu (when it is
+// not at a bound) needs a finite error only: a mu near 0 with a larger error is an answer (mu is
+// consistent with 0), not a failure. Otherwise ok = false and the message names the parameters; the
+// values and errors stay as computed.
+void requireDeterminedParameters(HistogramFit& fit, bool muEstimated) {
+  std::string bad;
+  auto check = [&](const char* name, double value, double error, bool relative) {
+    if (std::isfinite(error) && error > 0.0 && (!relative || error <= kMaxRelativeError * std::fabs(value)))
+      return;
+    bad += (bad.empty() ? "" : ", ") + std::string(name) + " = " + detail::fmt(value) + " +- " +
+           detail::fmt(error);
+  };
+  check("A", fit.amplitude, fit.amplitudeError, true);
+  check("beta", fit.beta, fit.betaError, true);
+  if (muEstimated) check("mu", fit.mu, fit.muError, false);
+  if (bad.empty()) return;
+  fit.ok = false;
+  fit.message += "; parameters not determined (an error not finite and > 0, or for A and beta above " +
+                 detail::fmt(kMaxRelativeError) + " times the value): " + bad;
+}
+
 }  // namespace
 
 HistogramFit fitHistogram(const Histogram& histogram, ModelKind model, const HistogramFitOptions& options) {
@@ -215,6 +240,7 @@ HistogramFit fitHistogram(const Histogram& histogram, ModelKind model, const His
   fit.muError = (be && !flagged && fullCovariance) ? std::sqrt(fit.covariance(2, 2)) : kNaN;
   fit.ok = true;
   fillLetterAmplitude(prob, fit);
+  requireDeterminedParameters(fit, be && !flagged && fullCovariance);
   return fit;
 }
 

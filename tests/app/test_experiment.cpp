@@ -183,8 +183,12 @@ TEST(Experiment, KeyDefaultsAreWhatARunWithoutAPresetGets) {
       EXPECT_EQ(k.defaultValue, "0.8");
       EXPECT_EQ(k.otherPresets, "");
     }
-    if (k.key == "integration.dtFactor") EXPECT_EQ(k.defaultValue, "0.1");
-    if (k.key == "integration.exactEnergyBooks") EXPECT_EQ(k.defaultValue, "false");
+    if (k.key == "integration.dtFactor") {
+      EXPECT_EQ(k.defaultValue, "0.1");
+    }
+    if (k.key == "integration.exactEnergyBooks") {
+      EXPECT_EQ(k.defaultValue, "false");
+    }
     if (k.key == "sample.lx") {
       EXPECT_EQ(k.defaultValue, "10");
       EXPECT_EQ(k.otherPresets, "quick: 6");

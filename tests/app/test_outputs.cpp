@@ -47,17 +47,38 @@ TEST(Outputs, FiguresOfContactsWithZeroForcesAreDrawnWithoutThem) {
     if (fig.name == "force_loglog") {
       EXPECT_NE(data.name.find("5 at zero left out"), std::string::npos) << data.name;
     }
-    // The BE curve follows the histogram: at the bin of the mode, within 20%.
+    // The BE curve drawn is the fitted law, and it follows the histogram: on E in (0.1, 0.5) each of its
+    // points is the fitted pdf (1e-12 relative), and at each bin centre there the curve (interpolated
+    // linearly between its points) is the fitted pdf to the interpolation error and the histogram
+    // density within 20% (as tests/charts/test_histogram_chart.cpp checks the widget's curve).
     if (fig.name == "energy_linlin") {
       ASSERT_GE(fig.spec.series.size(), 2u);
       const auto& be = fig.spec.series[1];
       EXPECT_EQ(be.style, FigureSeries::Style::Line);
+      ASSERT_EQ(be.x.size(), be.y.size());
+      ASSERT_GT(be.x.size(), 100u);
       const stats::BoseEinsteinEnergy fitted(c.fits.ml.boseEinstein.beta, c.fits.ml.boseEinstein.mu);
-      for (std::size_t i = 0; i < data.x.size(); ++i) {
-        if (data.x[i] > 0.1 && data.x[i] < 0.5) {
-          EXPECT_NEAR(data.y[i], fitted.pdf(data.x[i]), 0.2 * data.y[i]);
+      std::size_t points = 0, bins = 0;
+      for (std::size_t k = 0; k < be.x.size(); ++k)
+        if (be.x[k] > 0.1 && be.x[k] < 0.5) {
+          ++points;
+          EXPECT_NEAR(be.y[k], fitted.pdf(be.x[k]), 1e-12 * fitted.pdf(be.x[k])) << "E = " << be.x[k];
         }
+      for (std::size_t i = 0; i < data.x.size(); ++i) {
+        const double x = data.x[i];
+        if (!(x > 0.1 && x < 0.5)) continue;
+        std::size_t k = 1;
+        while (k < be.x.size() && be.x[k] < x) ++k;
+        ASSERT_LT(k, be.x.size());
+        ASSERT_LE(be.x[k - 1], x);
+        const double t = (x - be.x[k - 1]) / (be.x[k] - be.x[k - 1]);
+        const double y = be.y[k - 1] + t * (be.y[k] - be.y[k - 1]);
+        ++bins;
+        EXPECT_NEAR(y, fitted.pdf(x), 1e-3 * fitted.pdf(x)) << "E = " << x;
+        EXPECT_NEAR(y, data.y[i], 0.2 * data.y[i]) << "E = " << x;
       }
+      EXPECT_GT(points, 20u);
+      EXPECT_GT(bins, 5u);
     }
   }
   // The BE fit recovers the law it was drawn from.

@@ -24,6 +24,14 @@
 /// ok stays true (the bound is an answer, not a failure).
 /// Bad input (an empty histogram, fewer usable bins than parameters + 1, kn missing for force fits,
 /// a model not supported) throws InvalidInput; a fit that does not converge returns ok == false.
+/// Determined parameters (fitHistogram, hence the letter's first step): a converged fit is ok only if the
+/// standard error of every parameter it estimates (A, beta, and mu unless at a bound or not given for a
+/// failed full covariance) is a finite number > 0, and for A and beta at most 10 times the parameter's
+/// magnitude (a mu near 0 with a larger error is consistent with 0: an answer, not a failure).
+/// Otherwise ok == false, the message says "parameters not determined" and names them, and every value
+/// and error is still the fit's own (e.g. MB on a force histogram with a peak at zero: beta = 1.3e5 +-
+/// 1.8e15, R^2 = -0.46); fitLetterProcedure then does not run the second step. fitHistogramAmplitude (the
+/// second step, beta and mu fixed) is not subject to this rule.
 
 #include <Eigen/Core>
 #include <limits>
@@ -54,8 +62,8 @@ struct HistogramFitOptions {
 struct HistogramFit {
   ModelKind model = ModelKind::BoseEinstein;
   FitVariable variable = FitVariable::Energy;
-  bool ok = false;
-  std::string message;
+  bool ok = false;      ///< converged (fitHistogram: and every parameter estimated determined, see above)
+  std::string message;  ///< how it converged, the flags, or why ok is false
   int iterations = 0;
   bool amplitudeOnly = false;  ///< beta and mu were fixed (second step of the letter's procedure)
   static constexpr double nan = std::numeric_limits<double>::quiet_NaN();

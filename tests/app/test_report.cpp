@@ -1,0 +1,342 @@
+// report.html and fits.csv say only what this run's numbers support: nothing when nothing could be fitted,
+// counts over the fitted pressures only, the letter's R^2 as found for each law, a letter's histogram fit
+// with undetermined parameters marked ok = 0, one <E>, distinct figure titles, bootstrap floors, and values
+// with errors rounded like the figures (withError).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "app_test_support.h"
+#include "elaston/stats/distributions.h"
+#include "elaston/stats/histogram.h"
+#include "elaston/stats/histogram_fit.h"
+#include "pipeline/analysis.h"
+#include "pipeline/files.h"
+#include "pipeline/outputs.h"
+#include "pipeline/report.h"
+
+using namespace elaston;
+using namespace elaston::pipeline;
+using elaston::testing::TempDir;
+
+namespace {
+constexpr double kKn = 1e4;
+
+/// n energies at the quantiles of a BE law (an LCG's uniforms: reproducible everywhere).
+std::vector<double> beEnergies(double beta, double mu, std::size_t n, std::uint64_t seed) {
+  const stats::BoseEinsteinEnergy law(beta, mu);
+  std::vector<double> e;
+  for (std::size_t i = 0; i < n; ++i) {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    e.push_back(law.quantile((static_cast<double>(seed >> 11) + 0.5) / 9007199254740992.0));
+  }
+  return e;
+}
+
+/// A converged sample of the given contacts (frictionless: F = sqrt(2 Kn E)).
+SampleRecord sample(int pressureIndex, int sampleIndex, double pressure, std::vector<double> energies) {
+  SampleRecord r;
+  r.task.id = "p0" + std::to_string(pressureIndex) + "_s0" + std::to_string(sampleIndex);
+  r.task.pressureIndex = pressureIndex;
+  r.task.sampleIndex = sampleIndex;
+  r.task.pressure = pressure;
+  r.status = "converged";
+  r.converged = true;
+  r.volume = 200.0 - 5.0 * pressureIndex - 0.1 * sampleIndex;
+  r.spheres = 100;
+  r.contacts = static_cast<std::int64_t>(energies.size());
+  for (double E : energies) r.forces.push_back(std::sqrt(2.0 * kKn * E));
+  r.energies = std::move(energies);
+  return r;
+}
+
+Experiment experiment(int bootstrapReplicas = 0) {
+  Experiment e = preset("quick");
+  e.config.material.kn = kKn;
+  e.outputs.bootstrapReplicas = bootstrapReplicas;
+  return e;
+}
+
+std::string report(const Experiment& e, const std::vector<SampleRecord>& records, const StudyAnalysis& a) {
+  SweepResult s;
+  s.records = records;
+  return reportHtml(e, s, a, {}, {}, {}, "");
+}
+
+/// The text between `from` and the next `to` (empty if `from` is not there).
+std::string section(const std::string& html, const std::string& from, const std::string& to) {
+  const auto a = html.find(from);
+  if (a == std::string::npos) return "";
+  const auto b = html.find(to, a + from.size());
+  return html.substr(a, b == std::string::npos ? std::string::npos : b - a);
+}
+
+int runBinary(const std::string& args, std::string& output) {
+  FILE* p = ::popen((std::string(ELASTON_BIN) + " " + args + " 2>&1").c_str(), "r");
+  if (!p) return -1;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) output.append(buf, n);
+  const int st = ::pclose(p);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+}  // namespace
+
+// ---- 1. Nothing fitted, or only some pressures ------------------------------------------------------------
+
+TEST(Report, NothingFittedSaysSoAndDrawsNoVerdict) {
+  const Experiment e = experiment();
+  const std::vector<SampleRecord> records{sample(0, 0, 10.0, beEnergies(5, -0.05, 7, 1))};
+  const StudyAnalysis a = analyseStudy(e, records);
+  ASSERT_FALSE(a.ensemble.pressures.at(0).pooled.ok);
+  const std::string v = verdictHtml(a);
+  EXPECT_NE(v.find("Nothing could be fitted"), std::string::npos) << v;
+  EXPECT_NE(v.find("the one pressure has no usable fit"), std::string::npos) << v;
+  EXPECT_NE(v.find("7 contacts"), std::string::npos) << v;
+  EXPECT_NE(v.find("at least " + std::to_string(stats::kMinMlSamples)), std::string::npos) << v;
+  for (const char* claim : {"borne out", "preferred", "ranges from", "0 of 0", "computed from the fits"})
+    EXPECT_EQ(v.find(claim), std::string::npos) << claim << "\n" << v;
+  const std::string html = report(e, records, a);
+  for (const char* claim : {"borne out", "ranges from", "0 of 0", "BE at 0", "from 1 to 0"})
+    EXPECT_EQ(html.find(claim), std::string::npos) << claim;
+  // The model comparison of the pressure says why it has no fit instead of an empty line.
+  EXPECT_NE(section(html, "<h2>Model comparison", "<h2>").find("not fitted"), std::string::npos);
+}
+
+TEST(Report, NothingFittedEndToEnd) {
+  // The walkthrough's command: 7 contacts at one pressure.
+  TempDir d("nofit");
+  std::string out;
+  const int status = runBinary(
+      "run --preset quick --set sample.keep=0.05 --set 'sweep.pressures=[10]' --set "
+      "sweep.samples=1 --set outputs.image3d=false --out " +
+          d.path,
+      out);
+  ASSERT_EQ(status, 0) << out;
+  const CsvTable fits = parseCsv(readFile(d / "fits.csv"), "fits.csv");
+  EXPECT_TRUE(fits.rows.empty());
+  const std::string v = section(readFile(d / "report.html"), "<h2>Verdict", "<h2>");
+  EXPECT_NE(v.find("Nothing could be fitted"), std::string::npos) << v;
+  for (const char* claim : {"borne out", "preferred", "ranges from", "0 of 0", "computed from the fits"})
+    EXPECT_EQ(v.find(claim), std::string::npos) << claim << "\n" << v;
+}
+
+TEST(Report, PartlyFittedCountsOnlyTheFittedPressures) {
+  const Experiment e = experiment();
+  const std::vector<SampleRecord> records{sample(0, 0, 10.0, beEnergies(5, -0.05, 7, 1)),
+                                          sample(1, 0, 31.6, beEnergies(5, -0.05, 1500, 2)),
+                                          sample(1, 1, 31.6, beEnergies(5, -0.05, 1500, 3))};
+  const StudyAnalysis a = analyseStudy(e, records);
+  ASSERT_FALSE(a.ensemble.pressures.at(0).pooled.ok);
+  ASSERT_TRUE(a.ensemble.pressures.at(1).pooled.ok);
+  const std::string v = verdictHtml(a);
+  EXPECT_NE(v.find("1 of 2 pressures has no usable fit"), std::string::npos) << v;
+  EXPECT_NE(v.find("p = 10: 7 contacts"), std::string::npos) << v;
+  EXPECT_NE(v.find("of 1 fitted pressure"), std::string::npos) << v;
+  EXPECT_EQ(v.find("of 2 pressures the"), std::string::npos) << v;
+  EXPECT_EQ(v.find("Nothing could be fitted"), std::string::npos) << v;
+}
+
+// ---- 2. The letter's R^2, as found for each law -----------------------------------------------------------
+
+TEST(Report, LetterRSquaredIsStatedAsFoundForEachLaw) {
+  const Experiment e = experiment();
+  const std::vector<SampleRecord> records{sample(0, 0, 10.0, beEnergies(5, -0.05, 3000, 4)),
+                                          sample(1, 0, 31.6, beEnergies(3, -0.05, 3000, 5)),
+                                          sample(2, 0, 100.0, beEnergies(2, -0.05, 3000, 6))};
+  StudyAnalysis a = analyseStudy(e, records);
+  auto& P = a.ensemble.pressures;
+  ASSERT_EQ(P.size(), 3u);
+  // What the walkthrough found: BE 0.9369 .. 0.9722; MB converged once with R^2 = -0.455 but its
+  // parameters undetermined, and failed twice.
+  const double beR2[3] = {0.9369, 0.9433, 0.9722};
+  for (std::size_t i = 0; i < 3; ++i) {
+    P[i].pooled.letterBe.forceFit.ok = true;
+    P[i].pooled.letterBe.forceFit.rSquared = beR2[i];
+    P[i].pooled.letterMb.forceFit.ok = false;
+    P[i].pooled.letterMb.forceFit.rSquared = i == 0 ? -0.455 : std::nan("");
+  }
+  std::string v = verdictHtml(a);
+  EXPECT_NE(v.find("BE: R<sup>2</sup> from 0.9369 to 0.9722 (3 of 3 pressures)"), std::string::npos) << v;
+  EXPECT_NE(v.find("MB: no usable fit at any of the 3 pressures"), std::string::npos) << v;
+  EXPECT_NE(v.find("-0.455"), std::string::npos) << v;
+  EXPECT_EQ(v.find("close to 1 whatever the law"), std::string::npos) << v;
+  // The table shows R^2 for both laws, as the text says.
+  const std::string table = section(report(e, records, a), "<h2>Our numbers", "</table>");
+  EXPECT_NE(table.find("R<sup>2</sup> (BE)"), std::string::npos) << table;
+  EXPECT_NE(table.find("R<sup>2</sup> (MB)"), std::string::npos) << table;
+  EXPECT_NE(table.find("-0.455"), std::string::npos) << table;
+
+  // Both laws close to 1: then, and only then, the report says R^2 does not tell them apart.
+  for (std::size_t i = 0; i < 3; ++i) {
+    P[i].pooled.letterMb.forceFit.ok = true;
+    P[i].pooled.letterMb.forceFit.rSquared = 0.995 + 0.001 * static_cast<double>(i);
+    P[i].pooled.letterBe.forceFit.rSquared = 0.999;
+  }
+  v = verdictHtml(a);
+  EXPECT_NE(v.find("MB: R<sup>2</sup> from 0.995 to 0.997 (3 of 3 pressures)"), std::string::npos) << v;
+  EXPECT_NE(v.find("does not discriminate"), std::string::npos) << v;
+}
+
+// ---- 3. A letter's fit whose parameters are not determined is not ok --------------------------------------
+
+TEST(LetterFit, UndeterminedParametersOnTheQuickPresetsContactsAreNotOk) {
+  // The walkthrough's p = 10 contacts: the MB force-histogram fit converges to beta = 1.3e5 +- 1.8e15.
+  const CsvTable t = parseCsv(readFile(ELASTON_TEST_DATA "/quick_p10_contacts.csv"), "quick_p10_contacts");
+  std::vector<double> energies, forces;
+  for (const auto& row : t.rows) {
+    forces.push_back(std::stod(row[static_cast<std::size_t>(t.column("force"))]));
+    energies.push_back(std::stod(row[static_cast<std::size_t>(t.column("energy"))]));
+  }
+  ASSERT_EQ(forces.size(), 1006u);
+  const ContactAnalysis c = analyseContacts(energies, forces, kKn, 0, 1);
+  const auto& mb = c.fits.letterMb.forceFit;
+  // The fit itself is what it was: only its verdict changes.
+  EXPECT_NEAR(mb.beta, 133083.79088248179, 1e-6 * 133083.79088248179);
+  EXPECT_GT(mb.betaError, 1e14);
+  EXPECT_FALSE(mb.ok);
+  EXPECT_NE(mb.message.find("not determined"), std::string::npos) << mb.message;
+  EXPECT_TRUE(c.fits.letterBe.forceFit.ok) << c.fits.letterBe.forceFit.message;
+  // fits.csv: every ok row of the letter's method has finite errors within 10x the value.
+  const CsvTable fits =
+      parseCsv(fitsCsvHeader() + fitsCsvRows(std::nan(""), std::nan(""), c.fits, c.extras), "fits");
+  std::size_t letterRows = 0;
+  for (const auto& row : fits.rows) {
+    if (row[static_cast<std::size_t>(fits.column("method"))] != "letter_histogram") continue;
+    ++letterRows;
+    const bool ok = row[static_cast<std::size_t>(fits.column("ok"))] == "1";
+    if (row[static_cast<std::size_t>(fits.column("model"))] == "MaxwellBoltzmann") {
+      EXPECT_FALSE(ok);
+      EXPECT_NE(row[static_cast<std::size_t>(fits.column("note"))].find("not determined"), std::string::npos);
+    }
+    if (!ok) continue;
+    const double v = std::stod(row[static_cast<std::size_t>(fits.column("value1"))]);
+    const double err = std::stod(row[static_cast<std::size_t>(fits.column("error1"))]);
+    EXPECT_TRUE(std::isfinite(err) && err <= 10 * std::fabs(v)) << v << " +- " << err;
+  }
+  EXPECT_EQ(letterRows, 2u);
+}
+
+TEST(LetterFit, OkOnlyWithFiniteErrorsWithinTenTimesTheValue) {
+  // Forces of gamma-law energies (shape 0.35-0.5: a peak at zero that neither law has); the MB fit often
+  // runs to beta ~ 1e4 with an error that is NaN or absurd. Whatever the fits give, ok means every error
+  // given is a positive finite number, for A and beta at most 10x the value; at least one is turned down.
+  std::size_t converged = 0, turnedDown = 0;
+  for (double shape : {0.35, 0.39, 0.45, 0.5})
+    for (std::size_t n : {500u, 1000u, 2000u}) {
+      const stats::GammaEnergy law(shape, 44.0);
+      std::vector<double> e, f;
+      for (std::size_t i = 0; i < n; ++i) {
+        e.push_back(law.quantile((static_cast<double>(i) + 0.5) / static_cast<double>(n)));
+        f.push_back(std::sqrt(2 * kKn * e.back()));
+      }
+      const auto hf = stats::Histogram::fromData(f), he = stats::Histogram::fromData(e);
+      for (auto model : {stats::ModelKind::MaxwellBoltzmann, stats::ModelKind::BoseEinstein}) {
+        stats::HistogramFit fit;
+        try {
+          fit = stats::fitLetterProcedure(hf, he, model, kKn).forceFit;
+        } catch (const std::exception&) {
+          continue;  // bad input for the second step; not this test's subject
+        }
+        const bool hasR2 = std::isfinite(fit.rSquared);  // the solver converged
+        converged += hasR2;
+        auto good = [](double v, double err) {
+          return std::isfinite(err) && err > 0 && err <= 10 * std::fabs(v);
+        };
+        // mu needs a finite error only (a mu near 0 with a larger error is consistent with 0).
+        const bool determined = good(fit.amplitude, fit.amplitudeError) && good(fit.beta, fit.betaError) &&
+                                (std::isnan(fit.muError) || (std::isfinite(fit.muError) && fit.muError > 0));
+        if (fit.ok) {
+          EXPECT_TRUE(determined) << "shape " << shape << " n " << n << ": beta = " << fit.beta << " +- "
+                                  << fit.betaError << ", A = " << fit.amplitude << " +- "
+                                  << fit.amplitudeError;
+        } else if (hasR2) {
+          ++turnedDown;
+          EXPECT_NE(fit.message.find("not determined"), std::string::npos) << fit.message;
+        }
+      }
+    }
+  EXPECT_GT(converged, 10u);
+  EXPECT_GT(turnedDown, 0u);
+}
+
+// ---- 5. One <E>, titles that say what differs, plurals, bootstrap floors, rounding ------------------------
+
+TEST(Report, EnsembleTableGivesThePooledMeanEnergy) {
+  const Experiment e = experiment();
+  // Two samples of different size and scale: the mean of the per-sample means differs from the pooled mean.
+  const std::vector<SampleRecord> records{sample(0, 0, 10.0, beEnergies(5, -0.05, 500, 7)),
+                                          sample(0, 1, 10.0, beEnergies(2.5, -0.05, 2000, 8))};
+  const StudyAnalysis a = analyseStudy(e, records);
+  const auto& p = a.ensemble.pressures.at(0);
+  ASSERT_GT(std::fabs(p.pooled.meanEnergy - p.meanEnergy.mean), 0.01 * p.pooled.meanEnergy);
+  const std::string table = section(report(e, records, a), "<h2>Ensemble", "</table>");
+  EXPECT_NE(table.find("<td>" + brief(p.pooled.meanEnergy) + "</td>"), std::string::npos) << table;
+  EXPECT_EQ(table.find(brief(p.meanEnergy.mean)), std::string::npos) << table;
+  EXPECT_NE(table.find("pooled"), std::string::npos) << table;
+  // The figure of <E> against 1/beta uses the same value.
+  for (const auto& f : studyFigures(e, a))
+    if (f.name == "energy_vs_inverse_beta") {
+      ASSERT_FALSE(f.spec.series.empty());
+      ASSERT_FALSE(f.spec.series[0].y.empty());
+      EXPECT_EQ(f.spec.series[0].y[0], p.pooled.meanEnergy);
+    }
+}
+
+TEST(Report, EveryFigureHasItsOwnTitleAndOneSampleIsSingular) {
+  const Experiment e = experiment();
+  const std::vector<SampleRecord> records{sample(0, 0, 10.0, beEnergies(5, -0.05, 1500, 9))};
+  const StudyAnalysis a = analyseStudy(e, records);
+  const auto figures = studyFigures(e, a);
+  ASSERT_GE(figures.size(), 5u);
+  std::set<std::string> titles;
+  for (const auto& f : figures) {
+    EXPECT_TRUE(titles.insert(f.spec.title).second) << "shared title: " << f.spec.title;
+    EXPECT_EQ(f.spec.title.find("1 samples"), std::string::npos) << f.spec.title;
+  }
+  for (const auto& [name, words] :
+       std::vector<std::pair<std::string, std::string>>{{"force_linlin", "linear"},
+                                                        {"force_linlog", "lin-log"},
+                                                        {"force_loglog", "log-log"},
+                                                        {"energy_linlin", "linear"},
+                                                        {"energy_loglog", "log-log"}})
+    for (const auto& f : figures) {
+      if (f.name == name) {
+        EXPECT_NE(f.spec.title.find(words), std::string::npos) << f.spec.title;
+      }
+    }
+  std::vector<double> en = beEnergies(5, -0.05, 2000, 10), fo;
+  for (double E : en) fo.push_back(std::sqrt(2 * kKn * E));
+  titles.clear();
+  for (const auto& f : contactFigures(analyseContacts(en, fo, kKn, 0, 1), 800, 600, ""))
+    EXPECT_TRUE(titles.insert(f.spec.title).second) << "shared title: " << f.spec.title;
+  const std::string html = report(e, records, a);
+  EXPECT_EQ(html.find("1 samples"), std::string::npos);
+  EXPECT_NE(html.find("1 sample ("), std::string::npos);
+}
+
+TEST(Report, BootstrapFloorAndValuesWithErrorsAsTheFiguresRoundThem) {
+  const Experiment e = experiment(20);
+  const std::vector<SampleRecord> records{sample(0, 0, 10.0, beEnergies(5, -0.05, 1500, 11)),
+                                          sample(0, 1, 10.0, beEnergies(5, -0.05, 1500, 12))};
+  const StudyAnalysis a = analyseStudy(e, records);
+  const auto& x = a.extras.at(0);
+  ASSERT_TRUE(x.bootstrapMb.ok);
+  ASSERT_EQ(x.bootstrapMb.replicas, 20u);
+  // MB on BE energies: no replica is as far from its law as the data, p = 1/21, the floor.
+  ASSERT_NEAR(x.bootstrapMb.pValue, 1.0 / 21.0, 1e-12);
+  const std::string html = report(e, records, a);
+  const std::string boot = section(html, "Parametric-bootstrap", "</p>");
+  EXPECT_NE(boot.find("MB p &lt; 0.048"), std::string::npos) << boot;
+  EXPECT_NE(boot.find("20 replicas"), std::string::npos) << boot;
+  EXPECT_EQ(boot.find("0.047619"), std::string::npos) << boot;
+  // Values with errors: withError's rule everywhere (no "1.266 +- 0.19" from the stats texts).
+  ASSERT_TRUE(x.forceLaws.tailFitted);
+  EXPECT_EQ(html.find("+-"), std::string::npos);
+  std::string alpha = withError(x.forceLaws.tail.alpha, x.forceLaws.tail.alphaError);
+  alpha.replace(alpha.find("\u00b1"), std::string("\u00b1").size(), "&plusmn;");
+  EXPECT_NE(html.find("alpha = " + alpha), std::string::npos) << alpha;
+}
