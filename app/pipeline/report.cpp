@@ -520,4 +520,14 @@ StudyOutputs writeStudyOutputs(const Experiment& e, const std::string& dir, cons
   return out;
 }
 
+std::string htmlText(const std::string& s) {
+  return esc(s);
+}
+std::string valueWithErrorHtml(double value, double error) {
+  return pm(value, error);
+}
+std::string bootstrapPHtml(const stats::GoodnessOfFitTest& t) {
+  return bootstrapP(t);
+}
+
 }  // namespace elaston::pipeline

@@ -36,6 +36,14 @@ std::string notFittedReason(const stats::PressureAnalysis& p);
 /// draws no verdict.
 std::string verdictHtml(const StudyAnalysis& a);
 
+/// Text for HTML (<, >, &, " escaped).
+std::string htmlText(const std::string& s);
+/// A value with its standard error as a paper gives it, for HTML ("81.6 &plusmn; 3.4"; withError).
+std::string valueWithErrorHtml(double value, double error);
+/// A parametric-bootstrap p-value for HTML: "p = 0.31", or "p &lt; 0.048" at the floor 1/(R+1) that R
+/// replicas resolve; "not computed (why)" when the test did not run.
+std::string bootstrapPHtml(const stats::GoodnessOfFitTest& t);
+
 /// In plain words: how far our value is from the letter's, in combined standard errors.
 std::string compareWithLetter(double ours, double oursError, double letter, double letterError);
 

@@ -158,22 +158,6 @@ class ProgressPrinter {
   bool printedStart_ = false;
 };
 
-// Text for HTML: the fits' summaries name quantities like <F>.
-std::string html(const std::string& t) {
-  std::string r;
-  for (char c : t) {
-    if (c == '<')
-      r += "&lt;";
-    else if (c == '>')
-      r += "&gt;";
-    else if (c == '&')
-      r += "&amp;";
-    else
-      r += c;
-  }
-  return r;
-}
-
 // A directory holding a study of `elaston run` (its experiment.json or summary.csv): another command's
 // outputs written into it would replace parts of the study and leave a directory that contradicts itself.
 void refuseStudyDirectory(const std::string& dir, const std::string& command) {
@@ -213,18 +197,29 @@ void writeAnalysisReport(const std::string& dir, const ContactAnalysis& c,
       source + "</h1>\n";
   h += "<p>" + std::to_string(c.fits.contacts) + " contacts with E &gt; 0 (" +
        std::to_string(c.fits.droppedZeroEnergies) + " with E = 0 left out), Kn = " + brief(c.kn) + ".</p>\n";
-  h += "<p><b>Energies:</b> " + html(c.fits.ml.summary) + "</p>\n";
-  if (c.extras.forceLaws.ok) h += "<p><b>Forces:</b> " + html(c.extras.forceLaws.verdict) + "</p>\n";
+  h += "<p><b>Energies:</b> " + htmlText(c.fits.ml.summary) + "</p>\n";
+  if (c.extras.forceLaws.ok) h += "<p><b>Forces:</b> " + htmlText(c.extras.forceLaws.verdict) + "</p>\n";
+  const auto& bb = c.extras.bootstrapBe;
+  const auto& bm = c.extras.bootstrapMb;
+  if (bb.ok || bm.ok)
+    h += "<p>Parametric-bootstrap goodness of fit (KS against the fitted law, refitted on every replica): "
+         "BE " +
+         bootstrapPHtml(bb) + (bb.ok ? " (" + std::to_string(bb.replicas) + " replicas)" : "") + ", MB " +
+         bootstrapPHtml(bm) + (bm.ok ? " (" + std::to_string(bm.replicas) + " replicas)" : "") + ".</p>\n";
   const auto& L = c.fits.letterBe.forceFit;
-  h += "<p>The letter's procedure (least squares on the force histogram): beta = " + brief(L.beta) +
-       " &plusmn; " + brief(L.betaError) + ", mu = " + brief(L.mu) + " &plusmn; " + brief(L.muError) +
-       ", R<sup>2</sup> = " + brief(L.rSquared) +
-       " (the letter: 5.13 &plusmn; 0.12, &minus;0.0056 &plusmn; 0.0009, 0.999). "
-       "Every fit is in <code>fits.csv</code>.</p>\n";
+  h += "<p>The letter's procedure (least squares on the force histogram), BE: ";
+  if (L.ok)
+    h += "beta = " + valueWithErrorHtml(L.beta, L.betaError) + ", mu = " +
+         (L.muAtBound ? std::string("0&minus; (at its bound)") : valueWithErrorHtml(L.mu, L.muError)) +
+         ", R<sup>2</sup> = " + brief(L.rSquared);
+  else
+    h += "no usable fit (" + htmlText(L.message) + ")";
+  h += " (the letter: 5.13 &plusmn; 0.12, &minus;0.0056 &plusmn; 0.0009, 0.999). Every fit is in "
+       "<code>fits.csv</code>.</p>\n";
   for (auto& f : figures)
     h += "<figure><img src=\"figures/" + f.name + ".png\"><figcaption>" + f.spec.title +
          "</figcaption></figure>\n";
-  for (auto& n : notes) h += "<p>Note: " + html(n) + "</p>\n";
+  for (auto& n : notes) h += "<p>Note: " + htmlText(n) + "</p>\n";
   h += "</body></html>\n";
   writeFileAtomic(dir + "/report.html", h);
 }
@@ -345,8 +340,8 @@ int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::o
   const auto& be = c.fits.ml.boseEinstein;
   out << c.fits.contacts << " contacts"
       << (wallsLeft ? " (" + std::to_string(wallsLeft) + " wall contacts left out)" : "")
-      << ": BE beta = " << brief(be.beta) << " +- " << brief(be.betaError) << ", mu = " << brief(be.mu)
-      << (be.atBoundary ? " (at its bound 0-)" : " +- " + brief(be.muError))
+      << ": BE beta = " << withError(be.beta, be.betaError)
+      << ", mu = " << (be.atBoundary ? brief(be.mu) + " (at its bound 0-)" : withError(be.mu, be.muError))
       << "; preferred energy law by AICc: " << stats::toString(c.fits.ml.bestByAicc) << "\n"
       << "wrote " << outDir << "/fits.csv, analysis.json, report.html\n";
   return 0;
@@ -426,9 +421,9 @@ int finishStudy(const Experiment& e, const std::string& dir, const SweepResult& 
           << " contacts with E > 0: too few to fit)\n";
       continue;
     }
-    out << "  p = " << std::setw(8) << brief(p.pressure) << ": beta = " << brief(be.beta) << " +- "
-        << brief(be.betaError) << ", mu = " << brief(be.mu)
-        << (be.atBoundary ? " (at its bound 0-)" : " +- " + brief(be.muError))
+    out << "  p = " << std::setw(8) << figureNumber(p.pressure)
+        << ": beta = " << withError(be.beta, be.betaError)
+        << ", mu = " << (be.atBoundary ? brief(be.mu) + " (at its bound 0-)" : withError(be.mu, be.muError))
         << ", <E> = " << brief(p.pooled.meanEnergy)
         << ", preferred energy law: " << stats::toString(p.pooled.ml.bestByAicc) << "\n";
   }
