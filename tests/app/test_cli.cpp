@@ -340,6 +340,13 @@ TEST(Cli, AnalyzeReadsContactsFromAnywhere) {
   // The report is HTML: the fits' texts (which name <F>) are escaped.
   const std::string html = readFile(d / "a/report.html");
   EXPECT_EQ(html.find("<F>"), std::string::npos);
+  EXPECT_NE(html.find("The letter's procedure"), std::string::npos);
+  // With replicas, the report gives the bootstrap's p-values and how many replicas they rest on.
+  r = run("analyze " + contacts + " --kn 1e4 --bootstrap 5 --out " + (d / "a5"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string html5 = readFile(d / "a5/report.html");
+  EXPECT_NE(html5.find("Parametric-bootstrap goodness of fit"), std::string::npos);
+  EXPECT_NE(html5.find("(5 replicas)"), std::string::npos);
 }
 
 TEST(Cli, CtrlCLeavesOnlyCompleteFilesAndResumes) {
