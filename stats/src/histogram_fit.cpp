@@ -316,6 +316,16 @@ LetterProcedureFit fitLetterProcedure(const Histogram& forces, const Histogram& 
     return out;
   }
   options.variable = FitVariable::Energy;
+  if (model == ModelKind::BoseEinstein && !std::isfinite(out.forceFit.mu)) {
+    // The force fit ran all the way to BE's MB limit (mu = -inf, exp(theta) overflowed): the normalised
+    // BE law is then the normalised MB law, so the energy step fits that shape's amplitude.
+    out.energyFit =
+        fitHistogramAmplitude(energies, ModelKind::MaxwellBoltzmann, out.forceFit.beta, 0.0, options);
+    out.energyFit.model = ModelKind::BoseEinstein;
+    out.energyFit.mu = out.forceFit.mu;
+    out.energyFit.message += "; BE at its MB limit mu = -inf: the energy step used the limiting (MB) shape";
+    return out;
+  }
   out.energyFit = fitHistogramAmplitude(energies, model, out.forceFit.beta,
                                         model == ModelKind::BoseEinstein ? out.forceFit.mu : 0.0, options);
   return out;

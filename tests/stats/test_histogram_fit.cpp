@@ -96,6 +96,29 @@ TEST(HistogramFit, LettersTwoStepProcedureOnBoseEinsteinData) {
   EXPECT_TRUE(std::isnan(mb.forceFit.mu));
 }
 
+TEST(HistogramFit, LettersProcedureGoesOnWhenTheForceFitRunsToTheMbLimit) {
+  // Energies more peaked than MB (a gamma law of shape 2, evenly spaced quantiles): the BE fit of the
+  // force histogram runs to mu = -inf, where the normalised BE law is the normalised MB law. The energy
+  // step then fits that shape (it threw "mu = -inf is invalid" and the pressure lost its letter fits).
+  const double kn = 1e4;
+  const es::GammaEnergy law(2.0, 44.0);
+  std::vector<double> e;
+  for (int i = 0; i < 1000; ++i) e.push_back(law.quantile((i + 0.5) / 1000.0));
+  const auto hf = es::Histogram::fromData(es::forcesFromEnergies(e, kn));
+  const auto he = es::Histogram::fromData(e);
+  const auto be = es::fitLetterProcedure(hf, he, es::ModelKind::BoseEinstein, kn);
+  ASSERT_TRUE(be.forceFit.ok) << be.forceFit.message;
+  ASSERT_TRUE(std::isinf(be.forceFit.mu) && be.forceFit.mu < 0) << be.forceFit.mu;  // the case itself
+  EXPECT_TRUE(be.forceFit.degenerateToMB);
+  ASSERT_TRUE(be.energyFit.ok) << be.energyFit.message;
+  EXPECT_NE(be.energyFit.message.find("MB limit"), std::string::npos) << be.energyFit.message;
+  // The same numbers as MB's energy step with BE's beta: the limiting shape, exactly.
+  const auto mbShape = es::fitHistogramAmplitude(he, es::ModelKind::MaxwellBoltzmann, be.forceFit.beta, 0.0);
+  EXPECT_EQ(be.energyFit.amplitude, mbShape.amplitude);
+  EXPECT_EQ(be.energyFit.rSquared, mbShape.rSquared);
+  EXPECT_EQ(be.energyFit.model, es::ModelKind::BoseEinstein);
+}
+
 TEST(HistogramFit, RSquaredDoesNotDiscriminateButChi2Does) {
   // physics.md: R^2 near 1 does not tell BE from MB. On BE data with beta mu = -2 (close to MB) both
   // laws reach R^2 > 0.998, while chi2/dof of MB is clearly worse.
