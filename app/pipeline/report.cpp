@@ -55,7 +55,9 @@ std::string bootstrapP(const stats::GoodnessOfFitTest& t) {
     std::snprintf(b, sizeof b, "%.2g", std::ceil(floor / unit * (1 - 1e-12)) * unit);
     return std::string("p &lt; ") + b;
   }
-  return "p = " + brief(t.pValue);
+  char b[32];  // two significant digits: R replicas resolve p only to about 1/R
+  std::snprintf(b, sizeof b, "%.2g", t.pValue);
+  return std::string("p = ") + b;
 }
 
 // The letter's procedure on our contacts, law by law, over the fitted pressures: R^2 as found, how many

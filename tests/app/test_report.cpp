@@ -333,6 +333,14 @@ TEST(Report, BootstrapFloorAndValuesWithErrorsAsTheFiguresRoundThem) {
   EXPECT_NE(boot.find("MB p &lt; 0.048"), std::string::npos) << boot;
   EXPECT_NE(boot.find("20 replicas"), std::string::npos) << boot;
   EXPECT_EQ(boot.find("0.047619"), std::string::npos) << boot;
+  // Above the floor: two significant digits (20 replicas resolve p to about 0.05, not to six digits).
+  if (x.bootstrapBe.ok && x.bootstrapBe.pValue > 1.5 / 21.0) {
+    const auto at = boot.find("BE p = ");
+    ASSERT_NE(at, std::string::npos) << boot;
+    const std::string num = boot.substr(at + 7, boot.find_first_of(" ,(<", at + 7) - (at + 7));
+    EXPECT_LE(num.size(), 4u) << num;
+    EXPECT_NEAR(std::stod(num), x.bootstrapBe.pValue, 0.006) << num;
+  }
   // Values with errors: withError's rule everywhere (no "1.266 +- 0.19" from the stats texts).
   ASSERT_TRUE(x.forceLaws.tailFitted);
   EXPECT_EQ(html.find("+-"), std::string::npos);
