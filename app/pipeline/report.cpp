@@ -174,7 +174,7 @@ std::string verdictHtml(const StudyAnalysis& a) {
   auto leftOut = [&] {
     std::string h = "<ul>\n";
     for (std::size_t i : left) {
-      h += "<li>p = " + brief(P[i].pressure) + ": " + esc(notFittedReason(P[i]));
+      h += "<li>p = " + figureNumber(P[i].pressure) + ": " + esc(notFittedReason(P[i]));
       if (!P[i].pooled.letterMessage.empty()) h += "; " + esc(P[i].pooled.letterMessage);
       h += ".</li>\n";
     }
@@ -351,7 +351,7 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
                            : L.muAtBound      ? "0&minus; (at bound)"
                            : L.degenerateToMB ? "&rarr; &minus;&infin; (MB limit)"
                                               : pm(L.mu, L.muError);
-    h += "<tr><td>" + brief(p.pressure) + "</td><td>" + std::to_string(p.samples) + "</td><td>" +
+    h += "<tr><td>" + figureNumber(p.pressure) + "</td><td>" + std::to_string(p.samples) + "</td><td>" +
          std::to_string(p.pooled.contacts) + "</td><td>" + (L.ok ? pm(L.beta, L.betaError) : "&ndash;") +
          "</td><td>" + muLetter + "</td><td>" + r2Cell(L) + "</td><td>" + r2Cell(p.pooled.letterMb.forceFit) +
          "</td><td>" + (ml ? pm(b.beta, b.betaError) : "&ndash;") + "</td><td>" + muMl + "</td><td class=l>" +
@@ -369,7 +369,7 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
   // Verdicts
   h += "<h2>Model comparison</h2>\n";
   for (std::size_t i = 0; i < P.size(); ++i) {
-    h += "<h3>p = " + brief(P[i].pressure) + "</h3>\n<p class=verdict><b>Energies:</b> " +
+    h += "<h3>p = " + figureNumber(P[i].pressure) + "</h3>\n<p class=verdict><b>Energies:</b> " +
          (pressureFitted(P[i]) ? esc(P[i].pooled.ml.summary) : "not fitted: " + esc(notFittedReason(P[i]))) +
          "</p>\n";
     const auto& fl = a.extras[i].forceLaws;
@@ -442,8 +442,9 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
        "samples "
        "(std)</th><th>&lt;E&gt; (all contacts pooled)</th><th>samples with mu at 0&minus;</th></tr>\n";
   for (const auto& p : P)
-    h += "<tr><td>" + brief(p.pressure) + "</td><td>" + brief(p.work) + "</td><td>" + brief(p.meanVolume) +
-         "</td><td>" + pm(p.pooled.ml.boseEinstein.beta, p.pooled.ml.boseEinstein.betaError) + "</td><td>" +
+    h += "<tr><td>" + figureNumber(p.pressure) + "</td><td>" + brief(p.work) + "</td><td>" +
+         brief(p.meanVolume) + "</td><td>" +
+         pm(p.pooled.ml.boseEinstein.beta, p.pooled.ml.boseEinstein.betaError) + "</td><td>" +
          (std::isfinite(p.beta.std) ? brief(p.beta.std) : "&ndash;") + "</td><td>" +
          brief(p.pooled.meanEnergy) + "</td><td>" + std::to_string(p.samplesMuAtBoundary) + " / " +
          std::to_string(p.samples) + "</td></tr>\n";

@@ -118,6 +118,9 @@ TEST(Cli, QuickPresetWritesEveryOutput) {
   EXPECT_NE(html.find("5.13"), std::string::npos);
   EXPECT_NE(html.find("figures/force_linlin.png"), std::string::npos);
   EXPECT_NE(html.find("Model comparison"), std::string::npos);
+  // Pressures as the figures give them (three digits), not 31.6228.
+  EXPECT_NE(html.find("<h3>p = 31.6</h3>"), std::string::npos);
+  EXPECT_EQ(html.find("31.6228"), std::string::npos);
 
   // Running again resumes: nothing to run, same results.
   const std::string before = readFile(d / "fits.csv");
