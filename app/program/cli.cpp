@@ -198,7 +198,19 @@ void writeAnalysisReport(const std::string& dir, const ContactAnalysis& c,
   h += "<p>" + std::to_string(c.fits.contacts) + " contacts with E &gt; 0 (" +
        std::to_string(c.fits.droppedZeroEnergies) + " with E = 0 left out), Kn = " + brief(c.kn) + ".</p>\n";
   h += "<p><b>Energies:</b> " + htmlText(c.fits.ml.summary) + "</p>\n";
-  if (c.extras.forceLaws.ok) h += "<p><b>Forces:</b> " + htmlText(c.extras.forceLaws.verdict) + "</p>\n";
+  if (const auto& fl = c.extras.forceLaws; fl.ok) {
+    // The tail as every value with an error here (withError); the comparison's own text rounds it
+    // otherwise, so its tail sentence is left out (as in the run's report).
+    std::string verdict = fl.verdict;
+    if (const auto at = verdict.find(" Tail (apart from the table"); fl.tailFitted && at != std::string::npos)
+      verdict.erase(at);
+    h += "<p><b>Forces:</b> " + htmlText(verdict) + "</p>\n";
+    if (fl.tailFitted)
+      h += "<p>Tail above f = " + brief(fl.tail.threshold) + " (" + std::to_string(fl.tail.nTail) +
+           " contacts; a conditional law): P ~ exp(&minus;k f<sup>alpha</sup>) with alpha = " +
+           valueWithErrorHtml(fl.tail.alpha, fl.tail.alphaError) +
+           ", k = " + valueWithErrorHtml(fl.tail.c, fl.tail.cError) + ".</p>\n";
+  }
   const auto& bb = c.extras.bootstrapBe;
   const auto& bm = c.extras.bootstrapMb;
   if (bb.ok || bm.ok)

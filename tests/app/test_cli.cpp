@@ -344,6 +344,7 @@ TEST(Cli, AnalyzeReadsContactsFromAnywhere) {
   const std::string html = readFile(d / "a/report.html");
   EXPECT_EQ(html.find("<F>"), std::string::npos);
   EXPECT_NE(html.find("The letter's procedure"), std::string::npos);
+  EXPECT_EQ(html.find("+-"), std::string::npos) << "values with errors as withError gives them";
   // With replicas, the report gives the bootstrap's p-values and how many replicas they rest on.
   r = run("analyze " + contacts + " --kn 1e4 --bootstrap 5 --out " + (d / "a5"));
   ASSERT_EQ(r.status, 0) << r.output;
