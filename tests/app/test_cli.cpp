@@ -115,7 +115,18 @@ TEST(Cli, QuickPresetWritesEveryOutput) {
     EXPECT_NE(r.output.find("no display"), std::string::npos) << r.output;
   }
   const std::string html = readFile(d / "report.html");
-  EXPECT_NE(html.find("5.13"), std::string::npos);
+  // The report gives this run's fitted values (the letter's 5.13 is in its fixed text): BE's ML beta of
+  // each pressure from fits.csv, rounded as the report rounds values with errors.
+  std::size_t betas = 0;
+  for (auto& row : fits.rows) {
+    auto col = [&](const char* c) { return row[static_cast<std::size_t>(fits.column(c))]; };
+    if (col("model") != "BoseEinstein" || col("method") != "ml" || col("variable") != "energy") continue;
+    std::string v = withError(std::stod(col("value1")), std::stod(col("error1")));
+    v.replace(v.find("\u00b1"), std::string("\u00b1").size(), "&plusmn;");
+    EXPECT_NE(html.find(v), std::string::npos) << v;
+    ++betas;
+  }
+  EXPECT_EQ(betas, 3u);
   EXPECT_NE(html.find("figures/force_linlin.png"), std::string::npos);
   EXPECT_NE(html.find("Model comparison"), std::string::npos);
   // Pressures as the figures give them (three digits), not 31.6228.
@@ -393,6 +404,11 @@ TEST(Cli, CtrlCLeavesOnlyCompleteFilesAndResumes) {
   }
   const Result r = run(args);
   ASSERT_EQ(r.status, 0) << r.output;
+  // The finished samples are read back, not run again.
+  EXPECT_NE(
+      r.output.find(std::to_string(8 - complete) + " run now, " + std::to_string(complete) + " read back"),
+      std::string::npos)
+      << r.output;
   const CsvTable summary = parseCsv(readFile(d / "summary.csv"), "summary.csv");
   EXPECT_EQ(summary.rows.size(), 8u);
 }
