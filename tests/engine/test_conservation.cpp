@@ -17,7 +17,8 @@ using test::runUndamped;
 
 // Proves: without damping the total energy error of velocity Verlet is bounded and second order: the
 // largest relative error over the same physical time falls by ~4 when dt halves (asserted 3..5.5),
-// and stays below (omega0 dt)^2 / 2 = 0.022 at the default dt (omega0 = sqrt(2 kn / m); measured 0.0072).
+// and stays below (omega0 dt)^2 / 2 = 0.022 at the default dt (omega0 = sqrt(2 kn / m); measured 0.0047 on
+// the jittered sample, ratio 4.41).
 TEST(Conservation, UndampedEnergyErrorIsSecondOrder) {
   const double f = 0.15;
   const EnergyTrace a = runUndamped(f, 2000, 1);

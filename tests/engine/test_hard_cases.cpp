@@ -110,6 +110,7 @@ TEST(HardCases, GravityIsRefusedWithStressControlledWallsAndSettlesInAFixedBox) 
   EXPECT_THROW(Simulation(test::hcpCube(6, 0.8, 3), cfg), InvalidParameter);
   try {
     Simulation sim(test::hcpCube(6, 0.8, 3), cfg);
+    FAIL() << "gravity with stress-controlled walls was accepted";
   } catch (const InvalidParameter& e) {
     EXPECT_NE(std::string(e.what()).find("integration.gravity"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("fixed walls"), std::string::npos) << e.what();

@@ -102,6 +102,7 @@ TEST(Validation, BadParametersThrowNamingTheParameter) {
   cfg.material.kn = -1;
   try {
     construct(cfg);
+    FAIL() << "material.kn = -1 was accepted";
   } catch (const InvalidParameter& e) {
     EXPECT_STREQ(e.what(), "material.kn = -1 is out of range: accepted (0, inf)");
   }
