@@ -355,7 +355,14 @@ TEST(Cli, AnalyzeReadsContactsFromAnywhere) {
   const std::string html = readFile(d / "a/report.html");
   EXPECT_EQ(html.find("<F>"), std::string::npos);
   EXPECT_NE(html.find("The letter's procedure"), std::string::npos);
-  EXPECT_EQ(html.find("+-"), std::string::npos) << "values with errors as withError gives them";
+  // The tail fit as withError gives it, once (the force comparison's own tail sentence is left out).
+  EXPECT_EQ(html.find("Tail (apart from the table"), std::string::npos);
+  const auto tail = html.find("<p>Tail above f = ");
+  ASSERT_NE(tail, std::string::npos);
+  const std::string tailLine = html.substr(tail, html.find("</p>", tail) - tail);
+  EXPECT_NE(tailLine.find("alpha = "), std::string::npos) << tailLine;
+  EXPECT_NE(tailLine.find("&plusmn;"), std::string::npos) << tailLine;
+  EXPECT_EQ(tailLine.find("+-"), std::string::npos) << tailLine;
   // With replicas, the report gives the bootstrap's p-values and how many replicas they rest on.
   r = run("analyze " + contacts + " --kn 1e4 --bootstrap 5 --out " + (d / "a5"));
   ASSERT_EQ(r.status, 0) << r.output;

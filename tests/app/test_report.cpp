@@ -74,8 +74,12 @@ std::string section(const std::string& html, const std::string& from, const std:
   return html.substr(a, b == std::string::npos ? std::string::npos : b - a);
 }
 
+// Runs the binary. Under ThreadSanitizer, Qt (not instrumented) hands QPainter's buffers to its own pooled
+// threads and TSan sees the new and the delete but not Qt's synchronisation: as in test_cli, reports whose
+// frames are all in such libraries are dropped. No effect in other builds.
 int runBinary(const std::string& args, std::string& output) {
-  FILE* p = ::popen((std::string(ELASTON_BIN) + " " + args + " 2>&1").c_str(), "r");
+  const std::string env = "TSAN_OPTIONS=ignore_noninstrumented_modules=1:halt_on_error=1 ";
+  FILE* p = ::popen((env + std::string(ELASTON_BIN) + " " + args + " 2>&1").c_str(), "r");
   if (!p) return -1;
   char buf[4096];
   std::size_t n;
