@@ -11,8 +11,7 @@
 #endif
 
 namespace elaston::pipeline {
-namespace {
-std::string esc(const std::string& s) {
+std::string htmlText(const std::string& s) {
   std::string r;
   for (char c : s) {
     if (c == '<')
@@ -30,7 +29,7 @@ std::string esc(const std::string& s) {
 }
 // A value with its standard error as a paper gives it (the error to two significant digits, the value
 // to the same place: withError); a value without a usable error keeps brief's six digits.
-std::string pm(double v, double e) {
+std::string valueWithErrorHtml(double v, double e) {
   if (!std::isfinite(v)) return "&ndash;";
   if (!(std::isfinite(e) && e > 0)) return brief(v);
   std::string s = withError(v, e);
@@ -39,15 +38,10 @@ std::string pm(double v, double e) {
   return s;
 }
 
-// "1 sample", "2 samples".
-std::string plural(std::size_t n, const std::string& word) {
-  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
-}
-
 // A bootstrap p-value: at 1/(R+1) (no replica as far from its law as the data) it is the floor of what R
 // replicas resolve, reported as "p < 1/(R+1)" (rounded up, so the bound holds).
-std::string bootstrapP(const stats::GoodnessOfFitTest& t) {
-  if (!t.ok) return "not computed (" + esc(t.message) + ")";
+std::string bootstrapPHtml(const stats::GoodnessOfFitTest& t) {
+  if (!t.ok) return "not computed (" + htmlText(t.message) + ")";
   const double floor = 1.0 / static_cast<double>(t.replicas + 1);
   if (!(t.pValue > floor * (1 + 1e-9))) {
     const double unit = std::pow(10.0, std::floor(std::log10(floor)) - 1);
@@ -58,6 +52,12 @@ std::string bootstrapP(const stats::GoodnessOfFitTest& t) {
   char b[32];  // two significant digits: R replicas resolve p only to about 1/R
   std::snprintf(b, sizeof b, "%.2g", t.pValue);
   return std::string("p = ") + b;
+}
+
+namespace {
+// "1 sample", "2 samples".
+std::string plural(std::size_t n, const std::string& word) {
+  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
 
 // The letter's procedure on our contacts, law by law, over the fitted pressures: R^2 as found, how many
@@ -174,8 +174,8 @@ std::string verdictHtml(const StudyAnalysis& a) {
   auto leftOut = [&] {
     std::string h = "<ul>\n";
     for (std::size_t i : left) {
-      h += "<li>p = " + figureNumber(P[i].pressure) + ": " + esc(notFittedReason(P[i]));
-      if (!P[i].pooled.letterMessage.empty()) h += "; " + esc(P[i].pooled.letterMessage);
+      h += "<li>p = " + figureNumber(P[i].pressure) + ": " + htmlText(notFittedReason(P[i]));
+      if (!P[i].pooled.letterMessage.empty()) h += "; " + htmlText(P[i].pooled.letterMessage);
       h += ".</li>\n";
     }
     return h + "</ul>\n";
@@ -289,14 +289,14 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
                        const std::vector<std::string>& notes, const std::string& speedErrorCsv) {
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Elaston Workbench report: " +
-       esc(e.name) +
+       htmlText(e.name) +
        "</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;line-height:1.45}"
        "table{border-collapse:collapse;margin:1em 0;font-size:0.92em}td,th{border:1px solid #bbb;padding:3px "
        "7px;"
        "text-align:right}th{background:#eef}td.l,th.l{text-align:left}img{max-width:100%;border:1px solid "
        "#ddd}"
        ".verdict{background:#f6f6e8;padding:0.6em 1em;border-left:4px solid #c90}</style></head><body>\n";
-  h += "<h1>Elaston Workbench report: " + esc(e.name) + "</h1>\n";
+  h += "<h1>Elaston Workbench report: " + htmlText(e.name) + "</h1>\n";
   double secs = 0;
   std::int64_t steps = 0;
   for (auto& r : sweep.records) secs += r.wallSeconds, steps += r.steps;
@@ -346,16 +346,18 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
     const bool ml = pressureFitted(p);
     std::string muMl = !ml            ? "&ndash;"
                        : b.atBoundary ? "0&minus; (at bound; &gt; " + brief(b.muLowerLimit95) + ")"
-                                      : pm(b.mu, b.muError);
+                                      : valueWithErrorHtml(b.mu, b.muError);
     std::string muLetter = !L.ok              ? "&ndash;"
                            : L.muAtBound      ? "0&minus; (at bound)"
                            : L.degenerateToMB ? "&rarr; &minus;&infin; (MB limit)"
-                                              : pm(L.mu, L.muError);
+                                              : valueWithErrorHtml(L.mu, L.muError);
     h += "<tr><td>" + figureNumber(p.pressure) + "</td><td>" + std::to_string(p.samples) + "</td><td>" +
-         std::to_string(p.pooled.contacts) + "</td><td>" + (L.ok ? pm(L.beta, L.betaError) : "&ndash;") +
-         "</td><td>" + muLetter + "</td><td>" + r2Cell(L) + "</td><td>" + r2Cell(p.pooled.letterMb.forceFit) +
-         "</td><td>" + (ml ? pm(b.beta, b.betaError) : "&ndash;") + "</td><td>" + muMl + "</td><td class=l>" +
-         (ml ? stats::toString(p.pooled.ml.bestByAicc) : "&ndash;") + "</td><td class=l>" +
+         std::to_string(p.pooled.contacts) + "</td><td>" +
+         (L.ok ? valueWithErrorHtml(L.beta, L.betaError) : "&ndash;") + "</td><td>" + muLetter + "</td><td>" +
+         r2Cell(L) + "</td><td>" + r2Cell(p.pooled.letterMb.forceFit) + "</td><td>" +
+         (ml ? valueWithErrorHtml(b.beta, b.betaError) : "&ndash;") + "</td><td>" + muMl +
+         "</td><td class=l>" + (ml ? stats::toString(p.pooled.ml.bestByAicc) : "&ndash;") +
+         "</td><td class=l>" +
          (L.ok ? compareWithLetter(L.beta, L.betaError, LetterValues::beta, LetterValues::betaError)
                : "not available (no usable fit)") +
          "</td></tr>\n";
@@ -370,7 +372,8 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
   h += "<h2>Model comparison</h2>\n";
   for (std::size_t i = 0; i < P.size(); ++i) {
     h += "<h3>p = " + figureNumber(P[i].pressure) + "</h3>\n<p class=verdict><b>Energies:</b> " +
-         (pressureFitted(P[i]) ? esc(P[i].pooled.ml.summary) : "not fitted: " + esc(notFittedReason(P[i]))) +
+         (pressureFitted(P[i]) ? htmlText(P[i].pooled.ml.summary)
+                               : "not fitted: " + htmlText(notFittedReason(P[i]))) +
          "</p>\n";
     const auto& fl = a.extras[i].forceLaws;
     if (fl.ok) {
@@ -380,36 +383,39 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
       if (const auto at = verdict.find(" Tail (apart from the table");
           fl.tailFitted && at != std::string::npos)
         verdict.erase(at);
-      h += "<p class=verdict><b>Forces:</b> " + esc(verdict) + "</p>\n";
+      h += "<p class=verdict><b>Forces:</b> " + htmlText(verdict) + "</p>\n";
       h += "<table><tr><th class=l>force law (f = F/&lt;F&gt;)</th><th>k</th><th class=l>parameters</th>"
            "<th>ln L</th><th>AICc</th><th>&Delta;AICc</th><th>BIC</th><th>Akaike "
            "weight</th><th>KS</th></tr>\n";
       for (auto& s : fl.scores) {
         std::string params;
         for (auto& q : s.estimates)
-          params += (params.empty() ? "" : ", ") + esc(q.name) + " = " + pm(q.value, q.error);
-        h += "<tr><td class=l>" + esc(s.name) + "</td><td>" + std::to_string(s.parameters) +
-             "</td><td class=l>" + (s.ok ? params : esc(s.message)) + "</td><td>" + brief(s.logLikelihood) +
-             "</td><td>" + brief(s.aicc) + "</td><td>" + brief(s.deltaAicc) + "</td><td>" + brief(s.bic) +
-             "</td><td>" + brief(s.akaikeWeight) + "</td><td>" + brief(s.ks) + "</td></tr>\n";
+          params +=
+              (params.empty() ? "" : ", ") + htmlText(q.name) + " = " + valueWithErrorHtml(q.value, q.error);
+        h += "<tr><td class=l>" + htmlText(s.name) + "</td><td>" + std::to_string(s.parameters) +
+             "</td><td class=l>" + (s.ok ? params : htmlText(s.message)) + "</td><td>" +
+             brief(s.logLikelihood) + "</td><td>" + brief(s.aicc) + "</td><td>" + brief(s.deltaAicc) +
+             "</td><td>" + brief(s.bic) + "</td><td>" + brief(s.akaikeWeight) + "</td><td>" + brief(s.ks) +
+             "</td></tr>\n";
       }
       h += "</table>\n";
       if (fl.tailFitted)
         h += "<p>Tail above f = " + brief(fl.tail.threshold) + " (" + plural(fl.tail.nTail, "contact") +
              "; a conditional law, apart from the table): P ~ exp(&minus;k f<sup>alpha</sup>) with alpha = " +
-             pm(fl.tail.alpha, fl.tail.alphaError) + ", k = " + pm(fl.tail.c, fl.tail.cError) +
+             valueWithErrorHtml(fl.tail.alpha, fl.tail.alphaError) +
+             ", k = " + valueWithErrorHtml(fl.tail.c, fl.tail.cError) +
              ". The BE law predicts a Gaussian tail (alpha &rarr; 2) only asymptotically; compare with the "
              "same "
              "estimator on forces drawn from the fitted BE law (stats/README.md).</p>\n";
     } else if (!a.extras[i].forceLawMessage.empty()) {
-      h += "<p>Force laws not compared: " + esc(a.extras[i].forceLawMessage) + "</p>\n";
+      h += "<p>Force laws not compared: " + htmlText(a.extras[i].forceLawMessage) + "</p>\n";
     }
     const auto& bb = a.extras[i].bootstrapBe;
     const auto& bm = a.extras[i].bootstrapMb;
     if (bb.ok || bm.ok) {
       const bool same = bb.ok && bm.ok && bb.replicas == bm.replicas;
       auto one = [&](const char* law, const stats::GoodnessOfFitTest& t) {
-        std::string r = std::string(law) + " " + bootstrapP(t);
+        std::string r = std::string(law) + " " + bootstrapPHtml(t);
         if (t.ok)
           r += " (KS " + brief(t.ksObserved) + (same ? "" : ", " + plural(t.replicas, "replica")) + ")";
         return r;
@@ -433,8 +439,8 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
   // One pair of parentheses around each term ("(1.2 &plusmn; 0.3)e-04" brings its own).
   auto term = [](const std::string& t) { return t.front() == '(' ? t : "(" + t + ")"; };
   if (L.ok)
-    h += "<p>&lt;E&gt; = " + term(pm(L.slope, L.slopeError)) + " / beta + " +
-         term(pm(L.intercept, L.interceptError)) + ", R<sup>2</sup> = " + brief(L.rSquared) +
+    h += "<p>&lt;E&gt; = " + term(valueWithErrorHtml(L.slope, L.slopeError)) + " / beta + " +
+         term(valueWithErrorHtml(L.intercept, L.interceptError)) + ", R<sup>2</sup> = " + brief(L.rSquared) +
          ". Under BE the slope is (3/2) Li<sub>5/2</sub>(z)/Li<sub>3/2</sub>(z): 0.770 at mu = 0&minus;, 1.5 "
          "in "
          "the MB limit, and constant only if beta mu is.</p>\n";
@@ -444,7 +450,7 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
   for (const auto& p : P)
     h += "<tr><td>" + figureNumber(p.pressure) + "</td><td>" + brief(p.work) + "</td><td>" +
          brief(p.meanVolume) + "</td><td>" +
-         pm(p.pooled.ml.boseEinstein.beta, p.pooled.ml.boseEinstein.betaError) + "</td><td>" +
+         valueWithErrorHtml(p.pooled.ml.boseEinstein.beta, p.pooled.ml.boseEinstein.betaError) + "</td><td>" +
          (std::isfinite(p.beta.std) ? brief(p.beta.std) : "&ndash;") + "</td><td>" +
          brief(p.pooled.meanEnergy) + "</td><td>" + std::to_string(p.samplesMuAtBoundary) + " / " +
          std::to_string(p.samples) + "</td></tr>\n";
@@ -453,12 +459,13 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
   // Figures
   h += "<h2>Figures</h2>\n";
   for (const auto& f : figures)
-    h += "<figure><img src=\"figures/" + esc(f.name) + ".png\" alt=\"" + esc(f.spec.title) +
-         "\"><figcaption>" + esc(f.spec.title) + " (<a href=\"figures/" + esc(f.name) +
-         ".svg\">SVG</a>, <a href=\"histograms/" + esc(f.name) + ".csv\">data</a>)</figcaption></figure>\n";
+    h += "<figure><img src=\"figures/" + htmlText(f.name) + ".png\" alt=\"" + htmlText(f.spec.title) +
+         "\"><figcaption>" + htmlText(f.spec.title) + " (<a href=\"figures/" + htmlText(f.name) +
+         ".svg\">SVG</a>, <a href=\"histograms/" + htmlText(f.name) +
+         ".csv\">data</a>)</figcaption></figure>\n";
   for (const auto& img : extraImages)
-    h += "<figure><img src=\"figures/" + esc(img) + "\" alt=\"" + esc(img) + "\"><figcaption>" + esc(img) +
-         "</figcaption></figure>\n";
+    h += "<figure><img src=\"figures/" + htmlText(img) + "\" alt=\"" + htmlText(img) + "\"><figcaption>" +
+         htmlText(img) + "</figcaption></figure>\n";
 
   // Speed against error
   h += "<h2>Speed against error</h2>\n";
@@ -468,11 +475,11 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
         "<p>How the fitted beta, mu and the mean energy move as the time-step factor, the equilibrium "
         "tolerance and the relaxation method change, against the wall time each costs, relative to a tightly "
         "converged reference run (<code>speed_error.csv</code>).</p>\n<table><tr>";
-    for (auto& c : t.header) h += "<th>" + esc(c) + "</th>";
+    for (auto& c : t.header) h += "<th>" + htmlText(c) + "</th>";
     h += "</tr>\n";
     for (auto& row : t.rows) {
       h += "<tr>";
-      for (auto& c : row) h += "<td>" + esc(c) + "</td>";
+      for (auto& c : row) h += "<td>" + htmlText(c) + "</td>";
       h += "</tr>\n";
     }
     h += "</table>\n";
@@ -486,7 +493,8 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
   if (!a.excluded.empty()) {
     h += "<p>Excluded (not at static equilibrium):</p><ul>\n";
     for (auto* r : a.excluded)
-      h += "<li>" + esc(r->task.id) + ": " + esc(r->status) + " " + esc(r->message) + "</li>\n";
+      h +=
+          "<li>" + htmlText(r->task.id) + ": " + htmlText(r->status) + " " + htmlText(r->message) + "</li>\n";
     h += "</ul>\n";
   }
   double phi = 0, z = 0;
@@ -495,8 +503,8 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
     h += "<p>Mean packing fraction " + brief(phi / static_cast<double>(a.used.size())) +
          ", mean contacts per sphere " + brief(z / static_cast<double>(a.used.size())) +
          " (sphere-sphere, rattlers included).</p>\n";
-  for (auto& n : notes) h += "<p>Note: " + esc(n) + "</p>\n";
-  for (auto& n : sweep.errors) h += "<p>Error: " + esc(n) + "</p>\n";
+  for (auto& n : notes) h += "<p>Note: " + htmlText(n) + "</p>\n";
+  for (auto& n : sweep.errors) h += "<p>Error: " + htmlText(n) + "</p>\n";
   h += "</body></html>\n";
   return h;
 }
@@ -521,16 +529,6 @@ StudyOutputs writeStudyOutputs(const Experiment& e, const std::string& dir, cons
                    extraImages, out.notes, speed));
   }
   return out;
-}
-
-std::string htmlText(const std::string& s) {
-  return esc(s);
-}
-std::string valueWithErrorHtml(double value, double error) {
-  return pm(value, error);
-}
-std::string bootstrapPHtml(const stats::GoodnessOfFitTest& t) {
-  return bootstrapP(t);
 }
 
 }  // namespace elaston::pipeline
