@@ -320,36 +320,28 @@ TEST(Cli, AnalyzeReadsContactsFromAnywhere) {
   writeFileAtomic(d / "forces.csv", text);
   r = run("analyze " + (d / "forces.csv") + " --kn 1e4 --bootstrap 0 --out " + (d / "b"));
   ASSERT_EQ(r.status, 0) << r.output;
-  // Bad input: no usable column; a negative force (row named); energies needed without --kn.
+  // Bad input, each refused with what is wrong named: no usable column; a negative force (row named);
+  // energies needed without --kn; a bad --kn; overlaps only without --kn (the conversion that needs it);
+  // a header and no rows; a binary file (a state.h5 given by mistake).
   writeFileAtomic(d / "bad1.csv", "x,y\n1,2\n");
-  r = run("analyze " + (d / "bad1.csv") + " --kn 1e4 --out " + (d / "c"));
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.output.find("force, energy or overlap"), std::string::npos) << r.output;
   writeFileAtomic(d / "bad2.csv", "force\n1\n-2\n");
-  r = run("analyze " + (d / "bad2.csv") + " --kn 1e4 --out " + (d / "c"));
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.output.find("row 2"), std::string::npos) << r.output;
-  r = run("analyze " + (d / "forces.csv") + " --out " + (d / "c"));
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.output.find("--kn"), std::string::npos) << r.output;
-  r = run("analyze " + (d / "forces.csv") + " --kn -1 --out " + (d / "c"));
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.output.find("(0, inf)"), std::string::npos) << r.output;
-  r = run("analyze " + (d / "forces.csv") + " --kn abc --out " + (d / "c"));
-  EXPECT_NE(r.output.find("--kn abc is not a number"), std::string::npos) << r.output;
-  // Overlaps only, without --kn: the message gives the conversion that needs it.
   writeFileAtomic(d / "ov.csv", "overlap\n0.001\n");
-  r = run("analyze " + (d / "ov.csv") + " --out " + (d / "c"));
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.output.find("E = Kn overlap^2 / 2"), std::string::npos) << r.output;
-  // A header and no rows; a binary file (a state.h5 given by mistake): named, refused.
   writeFileAtomic(d / "empty.csv", "force\n");
-  r = run("analyze " + (d / "empty.csv") + " --kn 1e4 --out " + (d / "c"));
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.output.find("empty.csv: no contacts"), std::string::npos) << r.output;
-  r = run("analyze " + (d / "q/samples/p02_s00/state.h5") + " --kn 1e4 --out " + (d / "c"));
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.output.find("binary file (HDF5)"), std::string::npos) << r.output;
+  const struct {
+    std::string args, expect;
+  } refused[] = {{(d / "bad1.csv") + " --kn 1e4", "force, energy or overlap"},
+                 {(d / "bad2.csv") + " --kn 1e4", "row 2"},
+                 {d / "forces.csv", "--kn"},
+                 {(d / "forces.csv") + " --kn -1", "(0, inf)"},
+                 {(d / "forces.csv") + " --kn abc", "--kn abc is not a number"},
+                 {d / "ov.csv", "E = Kn overlap^2 / 2"},
+                 {(d / "empty.csv") + " --kn 1e4", "empty.csv: no contacts"},
+                 {(d / "q/samples/p02_s00/state.h5") + " --kn 1e4", "binary file (HDF5)"}};
+  for (const auto& c : refused) {
+    r = run("analyze " + c.args + " --out " + (d / "c"));
+    EXPECT_NE(r.status, 0) << c.args;
+    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.args << "\n" << r.output;
+  }
   EXPECT_FALSE(fs::exists(d / "c")) << "refused input writes nothing";
   // The report is HTML: the fits' texts (which name <F>) are escaped.
   const std::string html = readFile(d / "a/report.html");
