@@ -28,6 +28,7 @@ add_library(elaston_stats STATIC
   src/force_fit_simple.cpp
   src/mueth_fit.cpp
   src/force_law_comparison.cpp
+  src/format.cpp
 )
 target_include_directories(elaston_stats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "elaston/stats/format.h"
+
 namespace elaston::pipeline {
 
 /// Creates the directory and its parents; throws PipelineError if it cannot be created or written.
@@ -37,12 +39,10 @@ CsvTable parseCsv(const std::string& text, const std::string& origin);
 std::string exact(double x);
 /// Formats a double for people (6 significant digits).
 std::string brief(double x);
-/// Formats a double for figure text (3 significant digits: "31.6", "1e+03" -> "1000").
-std::string figureNumber(double x);
-/// A value with its standard error for figure text: the error to two significant digits and the value
-/// to the same decimal place ("81.6 ± 2.1", "6660 ± 540", "(3.14 ± 0.27)e-07"); the value
-/// alone (figureNumber) when the error is not a positive finite number.
-std::string withError(double value, double error);
+// Figure and report numbers ("31.6") and values with errors ("81.6 ± 2.1"): the statistics' own
+// formatters (elaston/stats/format.h), so the stats texts quoted in figures and reports read alike.
+using stats::figureNumber;
+using stats::withError;
 /// Quotes a CSV cell if it needs it.
 std::string csvCell(const std::string& s);
 

@@ -212,7 +212,7 @@ std::string verdictHtml(const StudyAnalysis& a) {
         minW = std::min(minW, sc.akaikeWeight), maxW = std::max(maxW, sc.akaikeWeight);
     if (i < a.extras.size() && a.extras[i].forceLaws.ok) {
       ++fl;
-      ++forceBest[stats::toString(a.extras[i].forceLaws.bestByAicc)];
+      ++forceBest[stats::displayName(a.extras[i].forceLaws.bestByAicc)];
     }
   }
   std::string h = "<ul>\n";
@@ -356,7 +356,7 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
          (L.ok ? valueWithErrorHtml(L.beta, L.betaError) : "&ndash;") + "</td><td>" + muLetter + "</td><td>" +
          r2Cell(L) + "</td><td>" + r2Cell(p.pooled.letterMb.forceFit) + "</td><td>" +
          (ml ? valueWithErrorHtml(b.beta, b.betaError) : "&ndash;") + "</td><td>" + muMl +
-         "</td><td class=l>" + (ml ? stats::toString(p.pooled.ml.bestByAicc) : "&ndash;") +
+         "</td><td class=l>" + (ml ? stats::displayName(p.pooled.ml.bestByAicc) : "&ndash;") +
          "</td><td class=l>" +
          (L.ok ? compareWithLetter(L.beta, L.betaError, LetterValues::beta, LetterValues::betaError)
                : "not available (no usable fit)") +
@@ -377,8 +377,8 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
          "</p>\n";
     const auto& fl = a.extras[i].forceLaws;
     if (fl.ok) {
-      // The tail's numbers are given below, rounded like every value with an error here (withError); the
-      // comparison's own text rounds them otherwise, so its tail sentence is left out.
+      // The tail has its own paragraph below, so the comparison's tail sentence is left out (it would be
+      // said twice).
       std::string verdict = fl.verdict;
       if (const auto at = verdict.find(" Tail (apart from the table");
           fl.tailFitted && at != std::string::npos)
@@ -392,11 +392,11 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
         for (auto& q : s.estimates)
           params +=
               (params.empty() ? "" : ", ") + htmlText(q.name) + " = " + valueWithErrorHtml(q.value, q.error);
-        h += "<tr><td class=l>" + htmlText(s.name) + "</td><td>" + std::to_string(s.parameters) +
-             "</td><td class=l>" + (s.ok ? params : htmlText(s.message)) + "</td><td>" +
-             brief(s.logLikelihood) + "</td><td>" + brief(s.aicc) + "</td><td>" + brief(s.deltaAicc) +
-             "</td><td>" + brief(s.bic) + "</td><td>" + brief(s.akaikeWeight) + "</td><td>" + brief(s.ks) +
-             "</td></tr>\n";
+        h += "<tr><td class=l>" + htmlText(stats::displayName(s.law)) + "</td><td>" +
+             std::to_string(s.parameters) + "</td><td class=l>" + (s.ok ? params : htmlText(s.message)) +
+             "</td><td>" + brief(s.logLikelihood) + "</td><td>" + brief(s.aicc) + "</td><td>" +
+             brief(s.deltaAicc) + "</td><td>" + brief(s.bic) + "</td><td>" + brief(s.akaikeWeight) +
+             "</td><td>" + brief(s.ks) + "</td></tr>\n";
       }
       h += "</table>\n";
       if (fl.tailFitted)

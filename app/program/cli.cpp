@@ -199,8 +199,8 @@ void writeAnalysisReport(const std::string& dir, const ContactAnalysis& c,
        std::to_string(c.fits.droppedZeroEnergies) + " with E = 0 left out), Kn = " + brief(c.kn) + ".</p>\n";
   h += "<p><b>Energies:</b> " + htmlText(c.fits.ml.summary) + "</p>\n";
   if (const auto& fl = c.extras.forceLaws; fl.ok) {
-    // The tail as every value with an error here (withError); the comparison's own text rounds it
-    // otherwise, so its tail sentence is left out (as in the run's report).
+    // The tail has its own paragraph below, so the comparison's tail sentence is left out (as in the run's
+    // report).
     std::string verdict = fl.verdict;
     if (const auto at = verdict.find(" Tail (apart from the table"); fl.tailFitted && at != std::string::npos)
       verdict.erase(at);
@@ -354,7 +354,7 @@ int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::o
       << (wallsLeft ? " (" + std::to_string(wallsLeft) + " wall contacts left out)" : "")
       << ": BE beta = " << withError(be.beta, be.betaError)
       << ", mu = " << (be.atBoundary ? brief(be.mu) + " (at its bound 0-)" : withError(be.mu, be.muError))
-      << "; preferred energy law by AICc: " << stats::toString(c.fits.ml.bestByAicc) << "\n"
+      << "; preferred energy law by AICc: " << stats::displayName(c.fits.ml.bestByAicc) << "\n"
       << "wrote " << outDir << "/fits.csv, analysis.json, report.html\n";
   return 0;
 }
@@ -437,7 +437,7 @@ int finishStudy(const Experiment& e, const std::string& dir, const SweepResult& 
         << ": beta = " << withError(be.beta, be.betaError)
         << ", mu = " << (be.atBoundary ? brief(be.mu) + " (at its bound 0-)" : withError(be.mu, be.muError))
         << ", <E> = " << brief(p.pooled.meanEnergy)
-        << ", preferred energy law: " << stats::toString(p.pooled.ml.bestByAicc) << "\n";
+        << ", preferred energy law: " << stats::displayName(p.pooled.ml.bestByAicc) << "\n";
   }
   out << "wrote " << dir << "/" << (e.outputs.report ? "report.html, " : "") << "summary.csv, fits.csv\n";
   return 0;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "elaston/stats/errors.h"
+#include "elaston/stats/format.h"
 #include "validate.h"
 
 namespace elaston::stats {
@@ -24,10 +25,6 @@ std::string fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
-}
-
-std::string withError(double v, double e) {
-  return std::isnan(e) ? num(v) : num(v) + " +- " + num(e, 2);
 }
 
 ForceLawScore rowOf(ForceLawKind law, bool ok, const std::string& message, const FitQuality& q,
@@ -201,7 +198,7 @@ ForceLawComparison compareForceLaws(std::span<const double> forces, const ForceL
   c.ok = byAicc.best >= 0;
   std::string failed;
   for (const ForceLawScore& s : c.scores)
-    if (!s.ok) failed += " Not fitted: " + s.name + " (" + s.message + ").";
+    if (!s.ok) failed += std::string(" Not fitted: ") + displayName(s.law) + " (" + s.message + ").";
   if (!c.ok) {
     c.verdict = "No law could be fitted." + failed;
     return c;
@@ -221,37 +218,42 @@ ForceLawComparison compareForceLaws(std::span<const double> forces, const ForceL
   c.bestByBic = c.scores[byBic.best].law;
   c.robustToUnitCount = byUnit.best == byAicc.best;
 
-  std::string v = "AICc prefers " + best.name;
+  std::string v = std::string("AICc prefers ") + displayName(best.law);
   if (byAicc.runnerUp >= 0) {
     const ForceLawScore& second = c.scores[byAicc.runnerUp];
     c.runnerUp = second.law;
     c.margin = second.deltaAicc;
     c.strength = c.margin > 10.0 ? "decisive" : (c.margin >= 2.0 ? "positive" : "not decisive");
-    v += " over " + second.name + " (next best) by dAICc = " + fixed(c.margin, 1) + " (evidence ratio 10^" +
-         fixed(0.5 * c.margin / std::log(10.0), 1) + ", Akaike weight " + fixed(best.akaikeWeight, 3) +
-         "): " + c.strength + ".";
+    v += std::string(" over ") + displayName(second.law) + " (next best) by dAICc = " + fixed(c.margin, 1) +
+         " (evidence ratio 10^" + fixed(0.5 * c.margin / std::log(10.0), 1) + ", Akaike weight " +
+         fixed(best.akaikeWeight, 3) + "): " + c.strength + ".";
   } else {
     c.runnerUp = best.law;
     c.strength = "not decisive";
     v += ", the only law that could be fitted.";
   }
   const ForceLawScore& bestBic = c.scores[byBic.best];
-  v += byBic.best == byAicc.best ? " BIC agrees" : " BIC prefers " + bestBic.name + " instead";
+  v += byBic.best == byAicc.best ? std::string(" BIC agrees")
+                                 : std::string(" BIC prefers ") + displayName(bestBic.law) + " instead";
   if (byBic.runnerUp >= 0) v += " (next dBIC = " + fixed(c.scores[byBic.runnerUp].deltaBic, 1) + ")";
   v += ".";
-  if (std::isfinite(best.ks)) v += " KS distance of " + best.name + ": " + num(best.ks, 3) + ".";
-  v +=
-      c.robustToUnitCount
-          ? " Counting <F> as a parameter of the q-model, Radjai and Mueth laws (their shapes refer to it) "
-            "leaves the preference unchanged."
-          : " Caution: counting <F> as a parameter of the q-model, Radjai and Mueth laws (their shapes refer "
-            "to it) would make " +
-                c.scores[byUnit.best].name + " the preferred law.";
+  if (std::isfinite(best.ks))
+    v += std::string(" KS distance of ") + displayName(best.law) + ": " + num(best.ks, 3) + ".";
+  v += c.robustToUnitCount
+           ? std::string(
+                 " Counting <F> as a parameter of the q-model, Radjai and Mueth laws (their shapes refer "
+                 "to it) leaves the preference unchanged.")
+           : std::string(
+                 " Caution: counting <F> as a parameter of the q-model, Radjai and Mueth laws (their "
+                 "shapes refer to it) would make ") +
+                 displayName(c.scores[byUnit.best].law) + " the preferred law.";
   if (c.boseEinstein.ml.atBoundary) v += " BE: mu~ at its bound 0-.";
   if (c.boseEinstein.ml.degenerateToMB) v += " BE: indistinguishable from MB.";
   if (c.mueth.bAtBound) v += " Mueth: b at its bound 1.";
   v += failed;
-  if (c.droppedZeroForces > 0) v += " " + std::to_string(c.droppedZeroForces) + " zero forces dropped.";
+  if (c.droppedZeroForces > 0)
+    v += " " + std::to_string(c.droppedZeroForces) +
+         (c.droppedZeroForces == 1 ? " zero force dropped." : " zero forces dropped.");
 
   if (options.fitTail) {
     try {

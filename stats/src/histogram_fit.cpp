@@ -145,7 +145,7 @@ void requireDeterminedParameters(HistogramFit& fit, bool muEstimated) {
   auto check = [&](const char* name, double value, double error, bool relative) {
     if (std::isfinite(error) && error > 0.0 && (!relative || error <= kMaxRelativeError * std::fabs(value)))
       return;
-    bad += (bad.empty() ? "" : ", ") + std::string(name) + " = " + detail::fmt(value) + " +- " +
+    bad += (bad.empty() ? "" : ", ") + std::string(name) + " = " + detail::fmt(value) + " \u00b1 " +
            detail::fmt(error);
   };
   check("A", fit.amplitude, fit.amplitudeError, true);

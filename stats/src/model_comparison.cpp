@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "elaston/stats/format.h"
 #include "validate.h"
 
 namespace elaston::stats {
@@ -51,7 +52,7 @@ ModelComparison compareModels(std::span<const double> energies, const MlOptions&
   if (!c.boseEinstein.ok) beNote += "; fit failed: " + c.boseEinstein.message;
   std::string gNote = "k = 2 (shape, rate); MB is the special case shape = 3/2";
   if (c.gamma.ok)
-    gNote += " (fitted shape " + detail::fmt(c.gamma.shape) + " +- " + detail::fmt(c.gamma.shapeError) + ")";
+    gNote += " (fitted shape " + withError(c.gamma.shape, c.gamma.shapeError) + ")";
   else
     gNote += "; fit failed: " + c.gamma.message;
   c.scores.push_back(scoreOf(ModelKind::BoseEinstein, c.boseEinstein.ok, c.boseEinstein.quality, beNote));
@@ -85,13 +86,15 @@ ModelComparison compareModels(std::span<const double> energies, const MlOptions&
     s.akaikeWeight /= wsum;
     if (s.model != c.bestByAicc) secondAicc = std::min(secondAicc, s.deltaAicc);
   }
-  c.summary = std::string("AICc prefers ") + toString(c.bestByAicc) +
-              " (next model dAICc = " + fixed(secondAicc, 2) + "); BIC prefers " + toString(c.bestByBic) +
+  c.summary = std::string("AICc prefers ") + displayName(c.bestByAicc) +
+              " (next model dAICc = " + fixed(secondAicc, 2) + "); BIC prefers " + displayName(c.bestByBic) +
               ".";
   if (c.beAtBoundary)
     c.summary += " The BE fit has mu at its bound 0-: report the one-sided limit, not an error.";
   if (c.beDegenerateToMB) c.summary += " The BE fit runs to mu -> -inf: BE adds nothing to MB on these data.";
-  c.summary += " KS distances (fitted parameters; use bootstrapGoodnessOfFit for p-values): BE " +
+  // KS distances with fitted parameters are not a test by themselves: their p-values need the parametric
+  // bootstrap (bootstrapGoodnessOfFit), which the reports run and the live fits do not.
+  c.summary += " KS distances (with the fitted parameters; p-values need a parametric bootstrap): BE " +
                fixed(c.scores[0].ks, 4) + ", MB " + fixed(c.scores[1].ks, 4) + ", gamma " +
                fixed(c.scores[2].ks, 4) + ".";
   return c;

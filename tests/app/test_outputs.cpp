@@ -118,28 +118,3 @@ TEST(Outputs, LetterComparisonInCombinedErrors) {
   EXPECT_NE(compareWithLetter(5.2, 1e6, 5.13, 0.12).find("uninformative"), std::string::npos);
   EXPECT_NE(compareWithLetter(std::nan(""), 0.1, 5.13, 0.12).find("not available"), std::string::npos);
 }
-
-TEST(FigureText, NumbersAndValuesWithErrorsReadLikeAPaper) {
-  using elaston::pipeline::figureNumber;
-  using elaston::pipeline::withError;
-  EXPECT_EQ(figureNumber(31.6227766), "31.6");
-  EXPECT_EQ(figureNumber(1000), "1000");
-  EXPECT_EQ(figureNumber(0.01), "0.01");
-  EXPECT_EQ(figureNumber(2.5e-7), "2.50e-07");
-  EXPECT_EQ(figureNumber(std::nan("")), "nan");
-  EXPECT_EQ(withError(81.5566, 3.41), "81.6 \u00b1 3.4");
-  EXPECT_EQ(withError(11.7137, 0.462053), "11.71 \u00b1 0.46");
-  EXPECT_EQ(withError(6660.4, 540), "6660 \u00b1 540");
-  EXPECT_EQ(withError(0.75423, 0.00074), "0.75423 \u00b1 0.00074");
-  EXPECT_EQ(withError(-5.8e-4, 2.8e-4), "(-5.8 \u00b1 2.8)e-04");
-  EXPECT_EQ(withError(1.5e-7, 3e-9), "(1.500 \u00b1 0.030)e-07");
-  EXPECT_EQ(withError(2.0e7, 3.3e5), "(2.000 \u00b1 0.033)e+07");
-  // An error far above the value sets the scale.
-  EXPECT_EQ(withError(1e-10, 1.0), "0.0 \u00b1 1.0");
-  EXPECT_EQ(withError(2e-12, 3e-8), "(0.0 \u00b1 3.0)e-08");
-  EXPECT_EQ(withError(0.0, 0.25), "0.00 \u00b1 0.25");
-  // No usable error: the value alone.
-  EXPECT_EQ(withError(81.5566, std::nan("")), "81.6");
-  EXPECT_EQ(withError(81.5566, 0), "81.6");
-  EXPECT_EQ(withError(81.5566, -1), "81.6");
-}

@@ -13,6 +13,7 @@
 #include "elaston/stats/distributions.h"
 #include "elaston/stats/errors.h"
 #include "elaston/stats/force_law_comparison.h"
+#include "elaston/stats/format.h"
 #include "elaston/stats/force_law_sampling.h"
 #include "elaston/stats/force_laws.h"
 #include "elaston/stats/ml_fit.h"
@@ -53,7 +54,7 @@ void expectPreferred(const std::vector<double>& forces, Kind truth, const char* 
   EXPECT_GT(c.margin, 10.0) << what;
   EXPECT_EQ(c.strength, "decisive");
   EXPECT_TRUE(c.robustToUnitCount) << what;
-  EXPECT_NE(c.verdict.find(std::string("AICc prefers ") + es::toString(truth)), std::string::npos)
+  EXPECT_NE(c.verdict.find(std::string("AICc prefers ") + es::displayName(truth)), std::string::npos)
       << c.verdict;
 }
 

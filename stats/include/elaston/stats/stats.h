@@ -9,6 +9,7 @@
 #include "elaston/stats/force_law_fit.h"
 #include "elaston/stats/force_law_sampling.h"
 #include "elaston/stats/force_laws.h"
+#include "elaston/stats/format.h"
 #include "elaston/stats/gsl_init.h"
 #include "elaston/stats/histogram.h"
 #include "elaston/stats/histogram_fit.h"
