@@ -163,6 +163,7 @@ TEST(FigureRenderer, SvgParsesWithTheSizeAndViewBox) {
   OutDir out;
   pipeline::FigureSpec spec = diagonalSpec(640, 480);
   spec.xLabel = "E/<E>";  // must be escaped, not taken for markup
+  spec.title = "<E> & beta";  // the title as well: it is also the SVG's <title> element
   const std::string svg = out.file("diagonal.svg");
   charts::QtChartsFigureRenderer().write(spec, out.file("diagonal_640.png"), svg);
   QSvgRenderer renderer(QString::fromStdString(svg));
@@ -176,6 +177,7 @@ TEST(FigureRenderer, SvgParsesWithTheSizeAndViewBox) {
   EXPECT_NEAR(m.captured(1).toDouble() / 25.4 * 96.0, 640.0, 0.5);
   EXPECT_NEAR(m.captured(2).toDouble() / 25.4 * 96.0, 480.0, 0.5);
   EXPECT_NE(text.find("E/&lt;E&gt;"), std::string::npos);
+  EXPECT_NE(text.find("<title>&lt;E&gt; &amp; beta</title>"), std::string::npos);
   EXPECT_NE(text.find("sans-serif"), std::string::npos) << "generic font family missing";
   // Rendering the SVG back gives the magenta line where the PNG has it.
   QImage back(640, 480, QImage::Format_ARGB32);

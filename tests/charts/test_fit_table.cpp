@@ -47,8 +47,8 @@ TEST(FitTable, ShowsTheValuesItWasGiven) {
   charts::FitTableRow mb;
   mb.model = "Maxwell-Boltzmann";
   mb.parameters = {{"beta", 3.0, NAN, {}}};
-  mb.logLikelihood = -1240.0;
-  mb.aicc = 2482.0;
+  mb.logLikelihood = -240.04;
+  mb.aicc = 482.08;
   mb.deltaAicc = 8.88;
   mb.akaikeWeight = 2.5e-5;
   mb.ks = 0.05;
@@ -64,8 +64,8 @@ TEST(FitTable, ShowsTheValuesItWasGiven) {
   EXPECT_EQ(t.cellText(0, FitTable::Model), "Bose-Einstein");
   EXPECT_EQ(t.cellText(0, FitTable::Parameters), "beta = 5.13 ± 0.12, mu = -0.0213 ± 0.0042");
   EXPECT_EQ(t.cellText(0, FitTable::RSquared), "0.9991");
-  EXPECT_EQ(t.cellText(0, FitTable::LogLikelihood), "-1234.6");
-  EXPECT_EQ(t.cellText(0, FitTable::Aicc), "2473.1");
+  EXPECT_EQ(t.cellText(0, FitTable::LogLikelihood), "-1235");  // in the thousands: to the unit
+  EXPECT_EQ(t.cellText(0, FitTable::Aicc), "2473");
   EXPECT_EQ(t.cellText(0, FitTable::DeltaAicc), "0.0");
   EXPECT_EQ(t.cellText(0, FitTable::AkaikeWeight), "0.731");
   EXPECT_EQ(t.cellText(0, FitTable::Ks), "0.0123");
@@ -75,6 +75,8 @@ TEST(FitTable, ShowsTheValuesItWasGiven) {
   EXPECT_EQ(t.cellText(1, FitTable::Parameters), "beta = 3.000");
   EXPECT_EQ(t.cellText(1, FitTable::RSquared), "—");
   EXPECT_EQ(t.cellText(1, FitTable::DeltaAicc), "8.9");
+  EXPECT_EQ(t.cellText(1, FitTable::LogLikelihood), "-240.0");  // below a thousand: one decimal
+  EXPECT_EQ(t.cellText(1, FitTable::Aicc), "482.1");
   EXPECT_EQ(t.cellText(1, FitTable::AkaikeWeight), "2.5×10⁻⁵");
   EXPECT_FALSE(t.item(1, FitTable::Model)->font().bold());
 
@@ -110,8 +112,8 @@ TEST(FitTable, EnergyComparisonFromTheStatsLibrary) {
   EXPECT_EQ(t.cellText(2, FitTable::RSquared), "—");  // no histogram fit for the gamma law
   for (int r = 0; r < 3; ++r) {
     const auto& s = cmp.scores[static_cast<std::size_t>(r)];
-    EXPECT_NEAR(parse(t.cellText(r, FitTable::LogLikelihood)), s.logLikelihood, 0.051);
-    EXPECT_NEAR(parse(t.cellText(r, FitTable::Aicc)), s.aicc, 0.051);
+    EXPECT_NEAR(parse(t.cellText(r, FitTable::LogLikelihood)), s.logLikelihood, 0.51);
+    EXPECT_NEAR(parse(t.cellText(r, FitTable::Aicc)), s.aicc, 0.51);
     EXPECT_NEAR(parse(t.cellText(r, FitTable::Ks)), s.ks, 5.1e-5);
   }
   // BE data: BE is the best row (bold, dAICc 0.0), MB far behind.
@@ -143,7 +145,7 @@ TEST(FitTable, ForceLawComparisonWithTheTailApart) {
   for (int r = 0; r < 5; ++r) {
     const auto& s = cmp.scores[static_cast<std::size_t>(r)];
     ASSERT_TRUE(s.ok) << s.message;
-    EXPECT_NEAR(parse(t.cellText(r, FitTable::Aicc)), s.aicc, 0.051);
+    EXPECT_NEAR(parse(t.cellText(r, FitTable::Aicc)), s.aicc, 0.51);
     EXPECT_NEAR(parse(t.cellText(r, FitTable::DeltaAicc)), s.deltaAicc, 0.051);
     for (const auto& e : s.estimates) {
       EXPECT_TRUE(t.cellText(r, FitTable::Parameters).contains(QString::fromStdString(e.name) + " = "));
@@ -170,6 +172,23 @@ TEST(FitTable, ForceLawComparisonWithTheTailApart) {
   t.show();
   QApplication::processEvents();
   saveGrab(t, "fit_table_forces.png");
+  // R² belongs to the letter's histogram fits: no force law has one, so the column is not shown.
+  EXPECT_TRUE(t.isColumnHidden(FitTable::RSquared));
+  // In the window's panel (~600 px at a 1280 px window) every column is in view: the parameters wrap
+  // instead of pushing the criteria out of sight (they used to need sideways scrolling).
+  t.resize(600, 400);
+  QApplication::processEvents();
+  EXPECT_TRUE(t.fitsItsWidth()) << t.horizontalHeader()->length() << " px in " << t.viewport()->width();
+  const int oneLine = t.fontMetrics().lineSpacing();
+  EXPECT_GE(t.rowHeight(0), 2 * oneLine) << "BE's four parameters wrap onto several lines";
+  EXPECT_GT(t.columnWidth(FitTable::Parameters), 150);
+  // Wider, the parameters get the room.
+  t.resize(1400, 400);
+  QApplication::processEvents();
+  EXPECT_EQ(t.horizontalHeader()->length(), t.viewport()->width());
+  EXPECT_LT(t.rowHeight(0), 2 * oneLine);
+  // The clipboard's header names the weight in full.
+  EXPECT_TRUE(t.toTsv().contains("\tAkaike weight\t"));
 }
 
 TEST(FitTable, BoseEinsteinAtItsBoundShowsTheOneSidedLimit) {

@@ -127,6 +127,8 @@ TEST(SweepChart, EnsembleAndExport) {
   const QByteArray keep = qgetenv("ELASTON_CHARTS_TEST_OUT");
   const QString dir = keep.isEmpty() ? tmp.path() : QString::fromLocal8Bit(keep);
   w.setLabels("W", "β", "<E>", "1/β");
+  // Titled panels; "<E>" in a title must not break the SVG (QSvgGenerator's <title> is not escaped).
+  EXPECT_EQ(w.figureSpec(Panel::EnergyVsInverseBeta).title, "<E> against 1/β");
   for (auto [panel, name] :
        {std::pair{Panel::BetaVsWork, "sweep_beta"}, std::pair{Panel::EnergyVsInverseBeta, "sweep_energy"}}) {
     const QString base = dir + u'/' + QString::fromLatin1(name);

@@ -11,6 +11,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QImage>
+#include <QLabel>
 #include <QLineEdit>
 #include <QSignalSpy>
 #include <QSvgRenderer>
@@ -218,6 +219,16 @@ TEST_F(Workbench, RunsASmallSampleToEquilibriumAndTheChartsHoldFiniteFits) {
   }
   EXPECT_TRUE(std::isfinite(w->energyFitTable()->rows()[0].rSquared));
   EXPECT_GE(w->forceLawTable()->rows().size(), 5u);
+  // The fits tab at the window's size: every column of both tables in view (the criteria used to sit
+  // behind a sideways scroll bar).
+  w->tabs()->setCurrentIndex(1);
+  for (int i = 0; i < 5; ++i) {
+    QCoreApplication::processEvents();
+    QTest::qWait(20);
+  }
+  EXPECT_TRUE(w->energyFitTable()->fitsItsWidth());
+  EXPECT_TRUE(w->forceLawTable()->fitsItsWidth());
+  w->tabs()->setCurrentIndex(0);
 }
 
 TEST_F(Workbench, ChangingThePressureLiveChangesTheFittedBeta) {
@@ -513,5 +524,13 @@ TEST_F(Workbench, RunsASweepFromTheWindowIntoTheSameFolderAsElastonRun) {
       pipeline::parseCsv(pipeline::readFile((out + "/summary.csv").toStdString()), "summary");
   EXPECT_EQ(summary.rows.size(), 4u);
   EXPECT_FALSE(w->sweepChart()->samples().empty());
+  // The tab says so (the status line under the charts used to be in no layout: never shown).
+  w->tabs()->setCurrentIndex(2);
+  QCoreApplication::processEvents();
+  const auto* status = w->findChild<QLabel*>(QStringLiteral("sweepStatus"));
+  ASSERT_NE(status, nullptr);
+  EXPECT_TRUE(status->isVisible());
+  EXPECT_TRUE(status->text().startsWith("Sweep finished: 4 samples")) << status->text().toStdString();
+  w->tabs()->setCurrentIndex(0);
   for (const auto& n : w->lastSweepNotes()) std::printf("[ sweep note ] %s\n", n.toStdString().c_str());
 }

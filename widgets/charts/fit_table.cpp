@@ -2,9 +2,11 @@
 
 #include <QHeaderView>
 #include <QStringList>
+#include <algorithm>
 #include <cmath>
 
 #include "charts/chart_style.h"
+#include "elaston/stats/format.h"
 
 namespace elaston::charts {
 
@@ -24,34 +26,6 @@ std::string boundRemark(const char* bound, const char* relation, double limit) {
   if (std::isfinite(limit))
     s += std::string("; mu ") + relation + " " + formatNumber(limit, 3).toStdString() + " at 95%";
   return s;
-}
-
-const char* energyModelName(stats::ModelKind m) {
-  switch (m) {
-    case stats::ModelKind::BoseEinstein:
-      return "Bose-Einstein";
-    case stats::ModelKind::MaxwellBoltzmann:
-      return "Maxwell-Boltzmann";
-    case stats::ModelKind::Gamma:
-      return "Gamma";
-  }
-  return "?";
-}
-
-const char* forceLawName(stats::ForceLawKind law) {
-  switch (law) {
-    case stats::ForceLawKind::BoseEinstein:
-      return "Bose-Einstein";
-    case stats::ForceLawKind::MaxwellBoltzmann:
-      return "Maxwell-Boltzmann";
-    case stats::ForceLawKind::Radjai:
-      return "Radjai";
-    case stats::ForceLawKind::QModel:
-      return "q-model";
-    case stats::ForceLawKind::Mueth:
-      return "Mueth-Jaeger-Nagel";
-  }
-  return "?";
 }
 
 QString formatFixed(double v, int decimals) {
@@ -94,7 +68,7 @@ std::vector<FitTableRow> fitTableRows(const stats::ModelComparison& comparison,
   std::vector<FitTableRow> rows;
   for (const auto& s : comparison.scores) {
     FitTableRow r;
-    r.model = energyModelName(s.model);
+    r.model = stats::displayName(s.model);
     r.ok = s.ok;
     r.logLikelihood = s.logLikelihood;
     r.aicc = s.aicc;
@@ -150,7 +124,7 @@ std::vector<FitTableRow> fitTableRows(const stats::ForceLawComparison& compariso
   std::vector<FitTableRow> rows;
   for (const auto& s : comparison.scores) {
     FitTableRow r;
-    r.model = forceLawName(s.law);
+    r.model = stats::displayName(s.law);
     r.ok = s.ok;
     for (const auto& e : s.estimates) r.parameters.push_back({e.name, e.value, e.error, {}});
     r.logLikelihood = s.logLikelihood;
@@ -182,10 +156,15 @@ std::vector<FitTableRow> fitTableRows(const stats::ForceLawComparison& compariso
   return rows;
 }
 
+namespace {
+constexpr int kModelColumnWidth = 100;    ///< the longer names ("Maxwell-Boltzmann") on two lines
+constexpr int kMinParametersWidth = 140;  ///< below this the table scrolls rather than wrap word by word
+}  // namespace
+
 FitTable::FitTable(QWidget* parent) : QTableWidget(parent) {
   setColumnCount(ColumnCount);
   setHorizontalHeaderLabels({tr("Model"), tr("Parameters"), QStringLiteral("R²"), tr("ln L"), tr("AICc"),
-                             QStringLiteral("ΔAICc"), tr("Akaike weight"), tr("KS")});
+                             QStringLiteral("ΔAICc"), tr("weight"), tr("KS")});
   const char* tips[ColumnCount] = {
       "The law fitted",
       "Fitted parameters with their standard errors",
@@ -193,17 +172,28 @@ FitTable::FitTable(QWidget* parent) : QTableWidget(parent) {
       "Log-likelihood of the unbinned fit",
       "Small-sample corrected Akaike criterion: -2 ln L + 2k + 2k(k+1)/(n-k-1)",
       "AICc minus the lowest AICc: < 2 not decisive, 2-10 positive, > 10 decisive",
-      "exp(-ΔAICc/2), normalised over the laws that fitted",
+      "Akaike weight: exp(-ΔAICc/2), normalised over the laws that fitted",
       "Kolmogorov-Smirnov distance to the fitted law (parameters from the same data: not a p-value)"};
   for (int c = 0; c < ColumnCount; ++c) horizontalHeaderItem(c)->setToolTip(tr(tips[c]));
   verticalHeader()->setVisible(false);
   setEditTriggers(QAbstractItemView::NoEditTriggers);
   setSelectionBehavior(QAbstractItemView::SelectRows);
   setAlternatingRowColors(true);
-  setWordWrap(false);
+  // The numbers keep their width; the law's name and its parameters wrap, so that the whole table fits
+  // the panel (about 600 px at a 1280 px window) with no column hidden behind a scroll bar.
+  setWordWrap(true);
+  setTextElideMode(Qt::ElideNone);
   setSortingEnabled(false);
   horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  horizontalHeader()->setSectionResizeMode(Parameters, QHeaderView::Stretch);
+  horizontalHeader()->setSectionResizeMode(Model, QHeaderView::Interactive);
+  horizontalHeader()->resizeSection(Model, kModelColumnWidth);
+  horizontalHeader()->setSectionResizeMode(Parameters, QHeaderView::Interactive);
+  horizontalHeader()->setMinimumSectionSize(40);
+  // Sized here rather than by QHeaderView::Stretch, so that it also follows the other columns' contents.
+  connect(horizontalHeader(), &QHeaderView::sectionResized, this, [this](int section, int, int) {
+    if (section != Parameters) fitParametersColumn();
+  });
+  verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
 }
 
 void FitTable::setRows(std::vector<FitTableRow> rows, const std::string& summary) {
@@ -217,8 +207,9 @@ void FitTable::setRows(std::vector<FitTableRow> rows, const std::string& summary
     if (row.ok) {
       cells[Parameters] = formatParameters(row.parameters);
       cells[RSquared] = formatFixed(row.rSquared, 4);
-      cells[LogLikelihood] = formatFixed(row.logLikelihood, 1);
-      cells[Aicc] = formatFixed(row.aicc, 1);
+      // Criteria in the thousands to the unit: their differences (ΔAICc) carry the decimal.
+      cells[LogLikelihood] = formatFixed(row.logLikelihood, std::abs(row.logLikelihood) >= 1000 ? 0 : 1);
+      cells[Aicc] = formatFixed(row.aicc, std::abs(row.aicc) >= 1000 ? 0 : 1);
       cells[DeltaAicc] = formatFixed(row.deltaAicc, 1);
       cells[AkaikeWeight] = formatWeight(row.akaikeWeight);
       cells[Ks] = formatFixed(row.ks, 4);
@@ -246,6 +237,29 @@ void FitTable::setRows(std::vector<FitTableRow> rows, const std::string& summary
     }
   }
   setToolTip(QString::fromStdString(summary_));
+  // R² belongs to the letter's histogram fits: a table with none (the force laws) does not show it.
+  setColumnHidden(RSquared, std::none_of(rows_.begin(), rows_.end(), [](const FitTableRow& r) {
+                    return r.ok && std::isfinite(r.rSquared);
+                  }));
+  fitParametersColumn();
+}
+
+void FitTable::fitParametersColumn() {
+  int others = 0;
+  for (int c = 0; c < ColumnCount; ++c)
+    if (c != Parameters && !isColumnHidden(c)) others += horizontalHeader()->sectionSize(c);
+  const int width = std::max(kMinParametersWidth, viewport()->width() - others);
+  if (horizontalHeader()->sectionSize(Parameters) != width)
+    horizontalHeader()->resizeSection(Parameters, width);
+}
+
+void FitTable::resizeEvent(QResizeEvent* event) {
+  QTableWidget::resizeEvent(event);
+  fitParametersColumn();
+}
+
+bool FitTable::fitsItsWidth() const {
+  return horizontalHeader()->length() <= viewport()->width();
 }
 
 void FitTable::setModelComparison(const stats::ModelComparison& comparison,
@@ -271,7 +285,9 @@ QString FitTable::cellText(int row, Column column) const {
 QString FitTable::toTsv() const {
   QStringList lines;
   QStringList header;
-  for (int c = 0; c < ColumnCount; ++c) header << horizontalHeaderItem(c)->text();
+  // The header's short "weight" in full, for a spreadsheet.
+  for (int c = 0; c < ColumnCount; ++c)
+    header << (c == AkaikeWeight ? tr("Akaike weight") : horizontalHeaderItem(c)->text());
   lines << header.join(u'\t');
   for (int r = 0; r < rowCount(); ++r) {
     QStringList cells;

@@ -70,8 +70,16 @@ class FitTable : public QTableWidget {
   QString cellText(int row, Column column) const;
   /// The table as tab-separated text with a header line (for the clipboard and the report).
   QString toTsv() const;
+  /// True when every column is inside the viewport (no horizontal scrolling needed).
+  bool fitsItsWidth() const;
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
+  /// The parameters column takes the width the others leave (they keep their contents' width), and wraps.
+  void fitParametersColumn();
+
   std::vector<FitTableRow> rows_;
   std::string summary_;
 };

@@ -95,7 +95,8 @@ QtChartsFigureRenderer::Rendered QtChartsFigureRenderer::render(const pipeline::
     generator.setSize(QSize(w, h));
     generator.setViewBox(QRect(0, 0, w, h));
     generator.setResolution(96);  // the CSS pixel: browsers and Inkscape show it at width x height px
-    generator.setTitle(QString::fromStdString(spec.title));
+    // QSvgGenerator writes the title into <title> as it is: "<E>" or "&" would make the file unreadable.
+    generator.setTitle(QString::fromStdString(spec.title).toHtmlEscaped());
     generator.setDescription(QStringLiteral("Elaston Workbench figure"));
     QPainter painter;
     if (!painter.begin(&generator)) fail(what, "cannot start the SVG generator");

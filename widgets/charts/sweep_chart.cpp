@@ -21,8 +21,13 @@ double inverseOf(double beta) {
   return std::isfinite(beta) && beta > 0.0 ? 1.0 / beta : kNan;
 }
 
-pipeline::FigureSpec panelSpec(const std::string& xLabel, const std::string& yLabel, bool withLine) {
+constexpr const char* kBetaTitle = "β against the work W";
+constexpr const char* kEnergyTitle = "<E> against 1/β";
+
+pipeline::FigureSpec panelSpec(const std::string& title, const std::string& xLabel, const std::string& yLabel,
+                               bool withLine) {
   pipeline::FigureSpec spec;
+  spec.title = title;
   spec.xLabel = xLabel;
   spec.yLabel = yLabel;
   FigureSeries points;
@@ -54,8 +59,8 @@ SweepChart::SweepChart(QWidget* parent) : QWidget(parent) {
   energyChart_ = new FigureChart;
   for (FigureChart* c : {betaChart_, energyChart_}) c->setMetricsScale(0.8);
 
-  betaChart_->setSpec(panelSpec("W", "β", false));
-  energyChart_->setSpec(panelSpec("1/β", "<E>", true));
+  betaChart_->setSpec(panelSpec(kBetaTitle, "W", "β", false));
+  energyChart_->setSpec(panelSpec(kEnergyTitle, "1/β", "<E>", true));
 
   betaView_ = makeView(betaChart_, this);
   energyView_ = makeView(energyChart_, this);

@@ -364,9 +364,8 @@ QWidget* MainWindow::buildChartsPanel() {
       new QGroupBox(tr("Energy laws: unbinned maximum likelihood on E (R² of the letter's histogram fit)"));
   auto* el = new QVBoxLayout(eg);
   energyTable_ = new charts::FitTable;
-  // Parameters in full (with errors and bound remarks); the table scrolls sideways when narrow.
-  energyTable_->horizontalHeader()->setSectionResizeMode(charts::FitTable::Parameters,
-                                                         QHeaderView::ResizeToContents);
+  // Parameters in full (with errors and bound remarks), wrapped so that every column stays in view; the
+  // table scrolls sideways only when the panel is narrower than its numbers.
   energyTable_->setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
   fitSummary_ = new QLabel;
   fitSummary_->setWordWrap(true);
@@ -376,8 +375,6 @@ QWidget* MainWindow::buildChartsPanel() {
   auto* fg = new QGroupBox(tr("Force laws: maximum likelihood on f = F / ⟨F⟩"));
   auto* fgl = new QVBoxLayout(fg);
   forceTable_ = new charts::FitTable;
-  forceTable_->horizontalHeader()->setSectionResizeMode(charts::FitTable::Parameters,
-                                                        QHeaderView::ResizeToContents);
   forceTable_->setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
   forceSummary_ = new QLabel;
   forceSummary_->setWordWrap(true);
@@ -396,6 +393,7 @@ QWidget* MainWindow::buildChartsPanel() {
   sweepLabel_ =
       new QLabel(tr("No sweep yet: Sweep > Run sweep... runs one into a folder, as `elaston run` does."));
   sweepLabel_->setWordWrap(true);
+  sweepLabel_->setObjectName("sweepStatus");
   sweepProgress_ = new QProgressBar;
   sweepProgress_->setRange(0, 1);
   sweepProgress_->setValue(0);
@@ -406,6 +404,7 @@ QWidget* MainWindow::buildChartsPanel() {
   row->addWidget(runSweep);
   row->addWidget(cancelSweep);
   sl->addLayout(row);
+  sl->addWidget(sweepLabel_);
   tabs_->addTab(sweep, tr("Sweep"));
   connect(runSweep, &QPushButton::clicked, this, &MainWindow::sweepDialog);
   connect(cancelSweep, &QPushButton::clicked, this, &MainWindow::cancelSweep);
