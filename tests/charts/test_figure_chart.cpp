@@ -170,3 +170,26 @@ TEST(FigureChart, InsideLegendAvoidsThePoints) {
   const QRectF lg = c.legend()->geometry();
   EXPECT_GT(lg.top(), area.center().y()) << "legend over the points at the top";
 }
+
+TEST(FigureChart, InsideLegendAvoidsTheErrorBars) {
+  // The sweep tab's <E> against 1/beta: points low on the left, one far right whose error bar reaches up
+  // into the top-right corner. The legend used to go there, over the bar (only the markers were
+  // counted); the top-left corner is free.
+  FigureChart c;
+  c.resize(600, 340);
+  pipeline::FigureSpec spec;
+  pipeline::FigureSeries pts{"samples", Style::Points, {0.0, 0.007, 0.058}, {0.0, 0.005, 0.044},
+                             {0.0, 0.003, 0.021}, ""};
+  spec.series = {pts};
+  spec.xMin = 0.0;
+  spec.xMax = 0.06;
+  spec.yMin = 0.0;
+  spec.yMax = 0.066;
+  c.setSpec(spec);
+  c.updateLegendPlacement();
+  const QRectF area = c.plotArea();
+  ASSERT_FALSE(area.isEmpty());
+  const QRectF lg = c.legend()->geometry();
+  EXPECT_LT(lg.center().x(), area.center().x()) << "legend over the right-hand point's error bar";
+  EXPECT_LT(lg.center().y(), area.center().y()) << "legend over the points at the bottom left";
+}

@@ -38,6 +38,26 @@ void saveGrab(QWidget& w, const char* name) {
 
 }  // namespace
 
+TEST(SweepChart, PanelsGoOneAboveTheOtherWhenTheWidgetIsTall) {
+  SweepChart w;
+  w.resize(1000, 420);
+  w.show();
+  QApplication::processEvents();
+  EXPECT_TRUE(w.sideBySide());
+  const QRect b = w.chartView(Panel::BetaVsWork)->geometry(),
+              e = w.chartView(Panel::EnergyVsInverseBeta)->geometry();
+  EXPECT_LT(b.right(), e.left());
+  // The window's sweep tab at 1280 px: ~590 x 680. Side by side each panel was 290 px wide, and the
+  // legend of the second as wide as its plot, over the points.
+  w.resize(590, 680);
+  QApplication::processEvents();
+  EXPECT_FALSE(w.sideBySide());
+  const QRect b2 = w.chartView(Panel::BetaVsWork)->geometry(),
+              e2 = w.chartView(Panel::EnergyVsInverseBeta)->geometry();
+  EXPECT_LT(b2.bottom(), e2.top());
+  EXPECT_GT(e2.width(), 500);
+}
+
 TEST(SweepChart, AppendsPointsAsSamplesFinish) {
   SweepChart w;
   w.resize(1000, 420);

@@ -495,7 +495,18 @@ void FigureChart::updateLegendPlacement() {
       int inside = 0;
       for (std::size_t k = 0; k < s.x.size(); ++k) {
         if (!keep(s.x[k], s.y[k])) continue;
-        if (grown.contains(toPixel(s.x[k], s.y[k]))) ++inside;
+        const QPointF at = toPixel(s.x[k], s.y[k]);
+        bool covered = grown.contains(at);
+        // A point's error bar counts as the point: a legend over it hides the bar.
+        if (!covered && isPoints && k < s.yError.size() && std::isfinite(s.yError[k]) && s.yError[k] > 0) {
+          const double e = s.yError[k];
+          const double top = toPixel(s.x[k], s.y[k] + e).y();
+          const double lo = s.y[k] - e;
+          const double bottom = keep(s.x[k], lo) ? toPixel(s.x[k], lo).y() : area.bottom();
+          covered = at.x() >= grown.left() && at.x() <= grown.right() &&
+                    std::max(top, grown.top()) <= std::min(bottom, grown.bottom());
+        }
+        if (covered) ++inside;
       }
       // Every covered data point counts; a curve through the box counts as a few points.
       score += isPoints ? inside : (inside > 0 ? 3.0 : 0.0);

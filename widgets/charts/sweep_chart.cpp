@@ -1,7 +1,8 @@
 #include "charts/sweep_chart.h"
 
+#include <QBoxLayout>
 #include <QChartView>
-#include <QHBoxLayout>
+#include <QResizeEvent>
 #include <algorithm>
 #include <cmath>
 
@@ -64,7 +65,8 @@ SweepChart::SweepChart(QWidget* parent) : QWidget(parent) {
 
   betaView_ = makeView(betaChart_, this);
   energyView_ = makeView(energyChart_, this);
-  auto* layout = new QHBoxLayout(this);
+  layout_ = new QBoxLayout(QBoxLayout::LeftToRight, this);
+  auto* layout = layout_;
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(4);
   layout->addWidget(betaView_, 1);
@@ -72,6 +74,18 @@ SweepChart::SweepChart(QWidget* parent) : QWidget(parent) {
 }
 
 SweepChart::~SweepChart() = default;
+
+void SweepChart::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  // Side by side when there is room, else one above the other: a panel narrower than it is tall squeezes
+  // its legend over the points.
+  const QSize s = event->size();
+  layout_->setDirection(s.width() >= s.height() ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
+}
+
+bool SweepChart::sideBySide() const {
+  return layout_->direction() == QBoxLayout::LeftToRight;
+}
 
 void SweepChart::setLabels(const std::string& workLabel, const std::string& betaLabel,
                            const std::string& energyLabel, const std::string& inverseBetaLabel) {

@@ -11,6 +11,7 @@
 #include "elaston/stats/regression.h"
 #include "pipeline/figure_spec.h"
 
+class QBoxLayout;
 class QChartView;
 
 namespace elaston::charts {
@@ -25,11 +26,12 @@ struct SweepPoint {
   int sampleId = -1;
 };
 
-/// Two panels side by side: beta against W with error bars, and <E> against 1/beta with the least-squares
-/// straight line (stats::fitLine, refitted on every append once two distinct 1/beta exist). Points are
-/// appended with QXYSeries::append() as samples finish; the line is one replace(). Points whose beta is not
-/// finite and > 0 are kept in samples() but not drawn on the second panel. Each panel exports itself
-/// through QtChartsFigureRenderer. GUI thread only.
+/// Two panels, side by side when the widget is at least as wide as tall, else one above the other: beta
+/// against W with error bars, and <E> against 1/beta with the least-squares straight line (stats::fitLine,
+/// refitted on every append once two distinct 1/beta exist). Points are appended with QXYSeries::append() as
+/// samples finish; the line is one replace(). Points whose beta is not finite and > 0 are kept in samples()
+/// but not drawn on the second panel. Each panel exports itself through QtChartsFigureRenderer. GUI thread
+/// only.
 class SweepChart : public QWidget {
   Q_OBJECT
 
@@ -63,13 +65,20 @@ class SweepChart : public QWidget {
   void exportFigure(Panel panel, const std::string& pngPath, const std::string& svgPath, int width = 800,
                     int height = 600) const;
 
+  /// True when the panels are side by side (the widget is at least as wide as tall).
+  bool sideBySide() const;
+
  signals:
   void lineChanged();
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   void refitLine();
   void updateLineSeries();
 
+  QBoxLayout* layout_ = nullptr;
   QChartView* betaView_ = nullptr;
   QChartView* energyView_ = nullptr;
   FigureChart* betaChart_ = nullptr;
