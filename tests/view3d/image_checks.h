@@ -3,8 +3,10 @@
 
 #include <QColor>
 #include <QImage>
+#include <QRectF>
 #include <QSet>
 #include <QString>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -58,6 +60,21 @@ inline int countNear(const QImage& in, const std::array<double, 3>& rgb01,
     }
   }
   return count;
+}
+
+/// Bounding box, in pixels, of what is drawn bright (spheres, chains, the box's edges: a channel above
+/// 150), the colour bar (right 15%) left out. Empty when nothing is.
+inline QRectF brightExtent(const QImage& in) {
+  const QImage img = in.convertToFormat(QImage::Format_RGB32);
+  int y0 = img.height(), y1 = -1, x0 = img.width(), x1 = -1;
+  for (int y = 0; y < img.height(); ++y) {
+    const auto* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
+    for (int x = 0; x < static_cast<int>(0.85 * img.width()); ++x)
+      if (std::max({qRed(line[x]), qGreen(line[x]), qBlue(line[x])}) > 150) {
+        y0 = std::min(y0, y), y1 = std::max(y1, y), x0 = std::min(x0, x), x1 = std::max(x1, x);
+      }
+  }
+  return y1 < 0 ? QRectF() : QRectF(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
 }
 
 /// With ELASTON_VIEW3D_KEEP_IMAGES=<folder> set, the tests leave their images there for a person to

@@ -1,7 +1,9 @@
 // renderForceNetworkPng: the headless figure of the batch pipeline (off-screen VTK, no widget), its
 // atomic write, and its refusal to touch VTK when there is no X server (VTK would abort the process).
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include <cstdio>
 
 #include <QImage>
 #include <cstdlib>
@@ -75,6 +77,30 @@ TEST(View3dHeadless, WritesNonBlankPngOfRequestedSize) {
   for (double t : {0.1, 0.5, 0.9})
     EXPECT_GT(view3d_test::countNear(img, energyColor(t), scalarBarRegion()), 30) << t;
   EXPECT_EQ(filesIn(dir), 1u);  // no temporary left behind
+}
+
+// The default camera frames the whole box whatever the image's shape: its corners used to be cut off in
+// landscape (the study's force_network.png at 1000 x 720 lost the lower corner), and a fixed zoom made
+// up for framing the bounding sphere.
+TEST(View3dHeadless, TheDefaultViewFramesTheWholeBoxInEveryShape) {
+  const auto dir = freshDir("framing");
+  const auto snap = view3d_test::latticeSnapshot(6, 0.8, 3);
+  for (auto [w, h] : {std::pair{1000, 720}, std::pair{720, 1000}, std::pair{800, 800}}) {
+    const auto path = dir / ("network_" + std::to_string(w) + "x" + std::to_string(h) + ".png");
+    renderForceNetworkPng(*snap, path.string(), w, h);
+    QImage img(QString::fromStdString(path.string()));
+    ASSERT_FALSE(img.isNull());
+    view3d_test::keepImage(img, ("headless_framing_" + std::to_string(w) + "x" + std::to_string(h)).c_str());
+    const QRectF e = view3d_test::brightExtent(img);
+    std::printf("[ framing ] %d x %d: x %.3f-%.3f, y %.3f-%.3f\n", w, h, e.left() / w, e.right() / w,
+                e.top() / h, e.bottom() / h);
+    // Inside, with a border: nothing touches the image's edges (left, top, bottom; the colour bar is right).
+    EXPECT_GT(e.left() / w, 0.02) << w << " x " << h;
+    EXPECT_GT(e.top() / h, 0.02) << w << " x " << h;
+    EXPECT_LT(e.bottom() / h, 0.98) << w << " x " << h;
+    // And filling it: the limiting side is mostly used.
+    EXPECT_GT(std::max(e.width() / (0.85 * w), e.height() / h), 0.75) << w << " x " << h;
+  }
 }
 
 TEST(View3dHeadless, OptionsChangeTheImage) {

@@ -7,7 +7,9 @@
 #include <QApplication>
 #include <QSignalSpy>
 #include <QTest>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 
@@ -271,4 +273,29 @@ TEST_F(View3dWidget, SavesPngsOfTheRequestedSize) {
   // The widget still renders after the off-screen windows came and went.
   EXPECT_GT(imageStats(shown()).saturated, 0.02);
   fs::remove_all(dir);
+}
+
+// A user exporting the view of a tall panel (the window's is ~360 x 650) at a landscape size for a paper
+// gets the sample framed as on screen, not shrunk into the middle: the camera stood back to fit the
+// widget's width, and the export used to keep that distance (sample 45-50% of the image's height).
+TEST_F(View3dWidget, AnExportOfAnotherShapeFramesTheSampleAsTheScreenDoes) {
+  const auto extent = view3d_test::brightExtent;
+  view->resize(360, 650);
+  view->resetCamera();
+  settle();
+  const QRectF screen = extent(shown());
+  const double onScreen = screen.width() / view->width();  // the narrower side sets the fit
+  const QImage img = view->grabImage(1200, 900);
+  view3d_test::keepImage(img, "widget_export_landscape");
+  const QRectF exported = extent(img);
+  std::printf("[ framing ] on screen %.2f of the width; exported %.2f of the height, %.2f of the width\n",
+              onScreen, exported.height() / img.height(), exported.width() / img.width());
+  EXPECT_GT(onScreen, 0.7);
+  // Landscape: the height is now the narrower side and gets about the screen's fill (the box's
+  // projection differs a little between the two aspects).
+  EXPECT_NEAR(exported.height() / img.height(), onScreen, 0.15);
+  EXPECT_LT(exported.width() / img.width(), 0.85);  // and it stays inside the image
+  // A portrait export of a portrait view is the screen's picture: the same fill.
+  const QImage tall = view->grabImage(360, 650);
+  EXPECT_NEAR(extent(tall).width() / tall.width(), onScreen, 0.05);
 }

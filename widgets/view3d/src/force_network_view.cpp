@@ -17,6 +17,7 @@
 #include <QOpenGLExtraFunctions>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
+#include <algorithm>
 #include <cstring>
 #include <vector>
 
@@ -154,7 +155,7 @@ const ViewOptions& ForceNetworkView::options() const {
 }
 
 void ForceNetworkView::resetCamera() {
-  d_->scene.resetCamera();
+  d_->scene.resetCamera(width() > 0 && height() > 0 ? static_cast<double>(width()) / height() : 0.0);
   d_->changed();
 }
 
@@ -224,6 +225,13 @@ QImage ForceNetworkView::grabImage(int width, int height) {
   off.setOptions(options());
   off.setSnapshot(snapshot());
   off.copyCameraFrom(d_->scene.renderer()->GetActiveCamera());
+  // The on-screen camera frames the box for the widget's shape; an image of another shape needs another
+  // distance (a landscape export of the tall panel showed the sample in its middle half). Keep the
+  // orientation and the user's zoom relative to the fit: scale the distance by the ratio of the fits.
+  if (this->width() > 0 && this->height() > 0) {
+    const double onScreen = off.fitDistance(static_cast<double>(this->width()) / this->height());
+    off.scaleCameraDistance(off.fitDistance(static_cast<double>(width) / height) / onScreen);
+  }
   const auto rgb = detail::renderOffscreen(off, width, height);
   // The off-screen window made its own context current; give Qt back a consistent state.
   if (d_->glReady && context()) {

@@ -16,7 +16,7 @@ void renderForceNetworkPng(const Snapshot& snapshot, const std::string& path, in
   scene.setOptions(options);
   // The scene keeps a shared pointer; the caller's snapshot outlives this call, so no copy is needed.
   scene.setSnapshot(std::shared_ptr<const Snapshot>(&snapshot, [](const Snapshot*) {}));
-  scene.resetCamera();
+  scene.resetCamera(static_cast<double>(width) / height);
   const auto rgb = detail::renderOffscreen(scene, width, height);
   detail::writePngAtomically(path, rgb, width, height);
 }

@@ -605,7 +605,12 @@ const ForceNetwork& Scene::network() const {
   return d_->net;
 }
 
-void Scene::resetCamera() {
+namespace {
+// The colour bar's share of the view's half-width (scalarBarRegion() starts at 0.87 of the width).
+constexpr double kBarShare = 0.14;
+}  // namespace
+
+void Scene::resetCamera(double aspect) {
   const Box& b = d_->net.box;
   const bool haveBox = b.volume() > 0;
   const Vec3 centre = haveBox ? (b.lo + b.hi) * 0.5 : Vec3{0, 0, 0};
@@ -616,18 +621,79 @@ void Scene::resetCamera() {
   cam->SetPosition(centre.x + dir.x, centre.y + dir.y, centre.z + dir.z);
   cam->SetViewUp(0, 0, 1);
   cam->SetViewAngle(30);
+  // The box in the part of the view left of the colour bar: the projection's centre moves left by half
+  // the bar's share, and fitDistance() uses the width that is left.
+  cam->SetWindowCenter(kBarShare, 0.0);  // (VTK's sign: a positive centre moves the picture left)
   if (haveBox) {
-    double bounds[6] = {b.lo.x, b.hi.x, b.lo.y, b.hi.y, b.lo.z, b.hi.z};
-    d_->renderer->ResetCamera(bounds);
-    cam->Zoom(1.15);  // ResetCamera frames the bounding sphere; a box fills less of the view
+    if (!(aspect > 0)) {
+      const int* size = d_->renderer->GetSize();  // 0 x 0 before the renderer has a window
+      aspect = size[0] > 0 && size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0;
+    }
+    // The box's eight corners fill the view (ResetCamera framed the bounding sphere, and the fixed zoom
+    // that made up for it cut the lower corner off in landscape images).
+    scaleCameraDistance(fitDistance(aspect));
   }
   d_->renderer->ResetCameraClippingRange();
   d_->cameraSet = haveBox;
 }
 
+double Scene::fitDistance(double aspect) const {
+  constexpr double kMargin = 0.92;  // of the half-width / half-height: a thin border round the box
+  // With the projection's centre moved left (resetCamera), the half-width the box may use.
+  const double halfWidth =
+      1.0 - std::min(0.5, std::abs(d_->renderer->GetActiveCamera()->GetWindowCenter()[0]));
+  const Box& b = d_->net.box;
+  vtkCamera* cam = d_->renderer->GetActiveCamera();
+  double fp[3], pos[3], up[3];
+  cam->GetFocalPoint(fp);
+  cam->GetPosition(pos);
+  cam->GetViewUp(up);
+  auto sub = [](const double* a, const double* c) {
+    return std::array<double, 3>{a[0] - c[0], a[1] - c[1], a[2] - c[2]};
+  };
+  auto dotp = [](const std::array<double, 3>& a, const std::array<double, 3>& c) {
+    return a[0] * c[0] + a[1] * c[1] + a[2] * c[2];
+  };
+  auto unit = [&](std::array<double, 3> a) {
+    const double n = std::sqrt(dotp(a, a));
+    return n > 0 ? std::array<double, 3>{a[0] / n, a[1] / n, a[2] / n} : a;
+  };
+  auto crossp = [](const std::array<double, 3>& a, const std::array<double, 3>& c) {
+    return std::array<double, 3>{a[1] * c[2] - a[2] * c[1], a[2] * c[0] - a[0] * c[2],
+                                 a[0] * c[1] - a[1] * c[0]};
+  };
+  const auto v = unit(sub(fp, pos));  // from the camera to the focal point
+  const auto r = unit(crossp(v, {up[0], up[1], up[2]}));
+  const auto u = crossp(r, v);
+  const bool parallel = cam->GetParallelProjection() != 0;
+  const double t = std::tan(0.5 * cam->GetViewAngle() * M_PI / 180.0);  // the view angle is vertical
+  double need = 0;
+  for (int k = 0; k < 8; ++k) {
+    const double c[3] = {(k & 1) ? b.hi.x : b.lo.x, (k & 2) ? b.hi.y : b.lo.y, (k & 4) ? b.hi.z : b.lo.z};
+    const auto d = sub(c, fp);
+    const double x = std::abs(dotp(d, r)) / (aspect * halfWidth), y = std::abs(dotp(d, u)),
+                 depth = dotp(d, v);
+    // Parallel: the half-height that holds the corner; perspective: the distance from the focal point at
+    // which the corner sits at kMargin of the half-height (or half-width) of the view.
+    need = std::max(need, parallel ? std::max(x, y) / kMargin : std::max(x, y) / (kMargin * t) - depth);
+  }
+  const double now = parallel ? cam->GetParallelScale() : cam->GetDistance();
+  return now > 0 && need > 0 ? need / now : 1.0;
+}
+
 void Scene::copyCameraFrom(vtkCamera* camera) {
   d_->renderer->GetActiveCamera()->DeepCopy(camera);
   d_->cameraSet = true;
+}
+
+void Scene::scaleCameraDistance(double factor) {
+  if (!(factor > 0) || factor == 1.0) return;
+  vtkCamera* cam = d_->renderer->GetActiveCamera();
+  if (cam->GetParallelProjection())
+    cam->SetParallelScale(cam->GetParallelScale() * factor);
+  else
+    cam->Dolly(1.0 / factor);  // Dolly(k) divides the distance to the focal point by k
+  d_->renderer->ResetCameraClippingRange();
 }
 
 PickResult Scene::pick(double x, double y) const {

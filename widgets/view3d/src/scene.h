@@ -29,8 +29,16 @@ class Scene {
   const ForceNetwork& network() const;
 
   /// Default view: options' azimuth and elevation about the box centre, the whole box in view.
-  void resetCamera();
+  /// The default view (options' azimuth and elevation) with the box's corners filling the view of that
+  /// aspect (width / height; 0: the renderer's own, 1 before it has a window).
+  void resetCamera(double aspect = 0);
+  /// How many times its present distance (a parallel projection: scale) the camera must stand from its
+  /// focal point, orientation kept, for the box to fill a view of this aspect with a thin border.
+  double fitDistance(double aspect) const;
   void copyCameraFrom(vtkCamera* camera);
+  /// Moves the camera along its view direction to factor times its distance from the focal point (a
+  /// parallel projection: its scale), keeping the orientation.
+  void scaleCameraDistance(double factor);
 
   /// Display coordinates: pixels of the render window, origin at the bottom left.
   PickResult pick(double x, double y) const;
