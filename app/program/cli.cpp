@@ -664,6 +664,7 @@ std::string usage() {
   return "Elaston Workbench " ELASTON_VERSION
          ": contact-force statistics of granular packings.\n\n"
          "usage: elaston                 open the workbench window (needs a display)\n"
+         "       elaston gui [STATE.h5]  the window on a saved sample (--preset NAME: on a preset's first)\n"
          "       elaston run ...         run an experiment headless (elaston run --help)\n"
          "       elaston analyze ...     statistics of contact data from any code (elaston analyze --help)\n"
          "       elaston speed-study ... speed against error of the relaxation (elaston speed-study --help)\n"

@@ -31,12 +31,13 @@ struct Result {
 /// unloaded module no suppression can name, so an ASan build checks everything but leaks there (the
 /// pipeline's own leaks are checked in-process by test_sweep and test_outputs). Other runs pass
 /// --set outputs.image3d=false.
-Result run(const std::string& args, bool renders = false) {
+Result run(const std::string& args, bool renders = false, const std::string& extraEnv = "") {
   // Under ThreadSanitizer: Qt (not instrumented) hands QPainter's buffers to its own pooled threads, and
   // TSan sees the new and the delete but not Qt's synchronisation; ignore_noninstrumented_modules drops
   // reports whose frames are all in such libraries (as tests/gui does). No effect in other builds.
   std::string env = "TSAN_OPTIONS=ignore_noninstrumented_modules=1:halt_on_error=1 ";
   if (renders) env += "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ";
+  env += extraEnv;
   const std::string cmd = env + std::string(ELASTON_BIN) + " " + args + " 2>&1";
   Result r;
   FILE* p = ::popen(cmd.c_str(), "r");
@@ -297,6 +298,15 @@ TEST(Cli, CorruptOrForeignStateFileIsRefused) {
   EXPECT_NE(r.output.find("junk.h5"), std::string::npos) << r.output;
   r = run("run --from " + (d / "missing.h5") + " --out " + (d / "o"));
   EXPECT_NE(r.status, 0);
+  // The window on a mistyped path says so on the command line, before any window or X connection (the
+  // display named here does not exist: the check comes first).
+  r = run("gui " + (d / "missing.h5"), false, "DISPLAY=:4242 ");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("no state file '" + (d / "missing.h5") + "' (no such file)"), std::string::npos)
+      << r.output;
+  r = run("gui " + d.path, false, "DISPLAY=:4242 ");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("(it is not a file)"), std::string::npos) << r.output;
 }
 
 TEST(Cli, AnalyzeReadsContactsFromAnywhere) {

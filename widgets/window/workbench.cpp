@@ -1,6 +1,7 @@
 #include "window/workbench.h"
 
 #include <QApplication>
+#include <filesystem>
 #include <iostream>
 
 #include "elaston/view3d/force_network_view.h"
@@ -46,6 +47,18 @@ int runWorkbench(int argc, char** argv, const std::vector<std::string>& args) {
       options.openPath = QString::fromStdString(a);
     } else {
       std::cerr << "elaston gui: one state file at most\n" << workbenchUsage();
+      return 1;
+    }
+  }
+  // A mistyped path is told on the command line, where it was typed (the window would open on a
+  // dialog); whether the file is a state is the window's to say.
+  if (!options.openPath.isEmpty()) {
+    std::error_code ec;
+    const std::filesystem::path p(options.openPath.toStdString());
+    if (!std::filesystem::is_regular_file(p, ec)) {
+      std::cerr << "elaston gui: no state file '" << p.string() << "'"
+                << (std::filesystem::exists(p, ec) ? " (it is not a file)" : " (no such file)") << "\n"
+                << workbenchUsage();
       return 1;
     }
   }
