@@ -21,14 +21,35 @@ using detail::seconds;
 std::optional<std::string> Simulation::checkHealth(const Observables& o) const {
   const auto N = s_.x.size();
   const bool walls = s_.config.walls.mode != WallMode::None;
+  // The likely fix of a blow-up: at p R / kn above 0.05 the contacts overlap by a tenth of a radius or more
+  // and no time step makes the linear springs a sane model (the stiffness is the fault); below, the
+  // integration is unstable and the time step is.
+  const double pr = walls ? std::max({currentAppliedStress(0, s_.time), currentAppliedStress(1, s_.time),
+                                      currentAppliedStress(2, s_.time)}) *
+                                meanRadius_() / impl_->cp.kn
+                          : 0.0;
+  auto cure = [&] {
+    std::ostringstream os;
+    if (pr > 0.05)
+      os << "the pressure is too high for the stiffness (p R / kn = " << pr
+         << ", where the letter's study has 1e-5 to 1e-3); lower the pressure or raise kn";
+    else {
+      os << "the time step " << s_.dt0 << " is too large for kn = " << impl_->cp.kn << "; ";
+      if (s_.config.integration.dt > 0)
+        os << "set a smaller integration.dt";  // a fixed step: dtFactor plays no part
+      else
+        os << "lower integration.dtFactor (now " << s_.config.integration.dtFactor
+           << ") or set a smaller integration.dt";
+    }
+    return os.str();
+  };
   for (std::size_t i = 0; i < N; ++i) {
     const Vec3& x = s_.x[i];
     const Vec3& v = s_.v[i];
     if (!std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z)) {
       std::ostringstream os;
       os << "sphere " << s_.id[i] << " has a non-finite position or velocity at step " << s_.step
-         << " (time step " << s_.dt0 << "): the integration is unstable; lower integration.dtFactor"
-         << " (now " << s_.config.integration.dtFactor << ") or set a smaller integration.dt";
+         << ": the integration is unstable; " << cure();
       return os.str();
     }
     if (walls) {
@@ -38,8 +59,12 @@ std::optional<std::string> Simulation::checkHealth(const Observables& o) const {
         if (out > s_.radius[i]) {
           std::ostringstream os;
           os << "sphere " << s_.id[i] << " left the box through wall " << wallName(w) << " at step "
-             << s_.step << ": the walls are too soft or the pressure too high for the time step; lower"
-             << " integration.dtFactor, raise material.wallKn or lower the pressure";
+             << s_.step << ": ";
+          if (pr > 0.05)
+            os << cure();
+          else
+            os << "the walls are too soft for the time step; lower integration.dtFactor (now "
+               << s_.config.integration.dtFactor << ") or raise material.wallKn";
           return os.str();
         }
       }
@@ -50,17 +75,8 @@ std::optional<std::string> Simulation::checkHealth(const Observables& o) const {
       const double L = s_.walls.position[2 * a + 1] - s_.walls.position[2 * a];
       if (!std::isfinite(L) || L <= 0) {
         std::ostringstream os;
-        const double pr = std::max({currentAppliedStress(0, s_.time), currentAppliedStress(1, s_.time),
-                                    currentAppliedStress(2, s_.time)}) *
-                          meanRadius_() / impl_->cp.kn;
         os << "the box collapsed along axis "
-           << "xyz"[a] << " at step " << s_.step;
-        if (pr > 0.05)
-          os << ": the pressure is too high for the stiffness (p R / kn = " << pr
-             << "); lower the pressure or raise kn";
-        else
-          os << " (p R / kn = " << pr << " is moderate, so the integration is unstable): the time step "
-             << s_.dt0 << " is too large; lower integration.dtFactor or set a smaller integration.dt";
+           << "xyz"[a] << " at step " << s_.step << ": " << cure();
         return os.str();
       }
     }
@@ -73,8 +89,7 @@ std::optional<std::string> Simulation::checkHealth(const Observables& o) const {
   if (excess > 0.1 * scale && excess > 1e-12) {
     std::ostringstream os;
     os << "the energy rose by " << excess << " above the work done (" << e.input() << ") at step " << s_.step
-       << ": the time step " << s_.dt0 << " is too large for kn = " << impl_->cp.kn
-       << "; lower integration.dtFactor or set a smaller integration.dt";
+       << ": " << cure();
     return os.str();
   }
   return std::nullopt;

@@ -208,5 +208,24 @@ TEST(Validation, MidRunBlowUpRollsBackToTheLastCheckpoint) {
   EXPECT_EQ(sim.advance(100).status, RunStatus::Running);
 }
 
+// Proves: a blow-up at an absurd p R / kn (10: contacts overlapping by radii; the workbench reached it with
+// Kn = 5 at p = 100) names the stiffness as the fault and its fix, not the time step, which is derived from
+// kn and fine (the message used to say "the time step is too large for kn = 5; lower
+// integration.dtFactor", a fix the window does not even offer).
+TEST(Validation, ABlowUpAtAnAbsurdPressureBlamesTheStiffness) {
+  SimulationConfig cfg;
+  cfg.material.kn = 5;
+  cfg.walls.setHydrostatic(100.0);
+  Simulation sim(test::hcpCube(5, 0.8, 1), cfg);
+  const RunResult r = sim.relax();
+  std::printf("status %s after %lld steps: %s\n", runStatusName(r.status), static_cast<long long>(r.steps),
+              r.message.c_str());
+  ASSERT_EQ(r.status, RunStatus::BlewUp) << r.message;
+  EXPECT_NE(r.message.find("p R / kn = 10"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("lower the pressure or raise kn"), std::string::npos) << r.message;
+  EXPECT_EQ(r.message.find("dtFactor"), std::string::npos) << r.message;
+  EXPECT_TRUE(test::stateFinite(sim.state()));
+}
+
 }  // namespace
 }  // namespace elaston
