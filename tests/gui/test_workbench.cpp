@@ -496,6 +496,64 @@ TEST_F(Workbench, OutOfRangeValuesAreRefusedAtTheControl) {
   EXPECT_TRUE(err.at(0).at(0).toString().contains("material.kn")) << err.at(0).at(0).toString().toStdString();
 }
 
+// A blow-up in the window (Kn = 5 at p = 100: p R / Kn = 10). The panel says why and what to do (the
+// status bar's message had no room and was not seen), shows the values of the state the sample went back
+// to (it kept the blown-up ones), and the sample goes on from there (Run stayed disabled for good).
+TEST_F(Workbench, ABlowUpIsExplainedAndTheSampleGoesOnFromItsLastGoodState) {
+  rebuildAt(5, 0.8);
+  runToEquilibrium();
+  ControlPanel* c = w->controlPanel();
+  const auto gen = w->shownFrame()->status.generation;
+  c->pressureBox()->setValue(100);  // p R / Kn = 5e-3 at Kn = 1e4: relaxes
+  ASSERT_TRUE(waitFrame(
+      [](const LiveFrame& f) {
+        return f.status.pressure == 100 && !f.status.running && f.status.status == RunStatus::Converged;
+      },
+      180000));
+  std::printf("[ blow-up ] p = 100 at rest after step %lld\n", (long long)w->shownFrame()->status.step);
+  c->knBox()->setValue(5);  // the run goes on at once (it was running): p R / Kn = 10
+  ASSERT_TRUE(waitFrame(
+      [](const LiveFrame& f) { return f.status.status == RunStatus::BlewUp && !f.status.running; }, 120000))
+      << runStatusName(w->shownFrame()->status.status);
+  for (int i = 0; i < 5; ++i) {
+    QCoreApplication::processEvents();
+    QTest::qWait(20);
+  }
+  const LiveStatus back = w->shownFrame()->status;
+  std::printf("[ blow-up ] blew up, back at step %lld\n", (long long)back.step);
+  EXPECT_EQ(back.generation, gen);  // the same sample, not a rebuild
+  const auto* message = c->findChild<QLabel*>(QStringLiteral("panelMessage"));
+  ASSERT_NE(message, nullptr);
+  EXPECT_TRUE(message->isVisible());
+  const std::string text = message->text().toStdString();
+  EXPECT_NE(text.find("at p = 100, Kn = 5"), std::string::npos) << text;
+  EXPECT_NE(text.find("p R / kn = 10"), std::string::npos) << text;
+  EXPECT_NE(text.find("lower the pressure or raise kn"), std::string::npos) << text;
+  EXPECT_NE(text.find("Back at the last good state: step " + std::to_string(back.step)), std::string::npos)
+      << text;
+  // The panel holds the state's values, as the status and a saved file do.
+  EXPECT_EQ(c->knBox()->value(), back.kn);
+  EXPECT_EQ(c->pressureBox()->value(), back.pressure);
+  EXPECT_EQ(w->currentSetup().experiment.config.material.kn, back.kn);
+  EXPECT_TRUE(w->action(MainWindow::Action::Run)->isEnabled());
+  // What the message asks for: a stiffer contact. The sample goes on from its last good state.
+  c->knBox()->setValue(2e4);
+  w->action(MainWindow::Action::Run)->trigger();
+  ASSERT_TRUE(waitFrame(
+      [](const LiveFrame& f) {
+        return f.status.kn == 2e4 && !f.status.running && f.status.status == RunStatus::Converged;
+      },
+      180000))
+      << runStatusName(w->shownFrame()->status.status) << ": " << w->shownFrame()->status.message;
+  EXPECT_EQ(w->shownFrame()->status.generation, gen);
+  EXPECT_GE(w->shownFrame()->status.step, back.step);
+  for (int i = 0; i < 3; ++i) {
+    QCoreApplication::processEvents();
+    QTest::qWait(20);
+  }
+  EXPECT_FALSE(message->isVisible());
+}
+
 TEST_F(Workbench, RunsASweepFromTheWindowIntoTheSameFolderAsElastonRun) {
   pipeline::Experiment e = w->currentSetup().experiment;
   e.sample.lx = e.sample.ly = e.sample.lz = 4;

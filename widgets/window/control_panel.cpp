@@ -200,6 +200,7 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
   message_->setWordWrap(true);
   message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   message_->hide();
+  message_->setObjectName("panelMessage");
 
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(live);

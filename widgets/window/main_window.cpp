@@ -686,6 +686,23 @@ void MainWindow::onFrame(std::shared_ptr<const LiveFrame> frame) {
   statusRate_->setText(s.running ? tr("%1 steps/s").arg(std::lround(s.stepsPerSecond)) : tr("— steps/s"));
   statusProgress_->setValue(static_cast<int>(std::lround(1000 * s.progress)));
   if (!s.message.empty() && !s.running) statusBar()->showMessage(QString::fromStdString(s.message), 15000);
+  // A blow-up's cause and fix stay in view in the panel: the status bar's message has little room beside
+  // its fields (it was not seen at all at 1280 px). The panel shows the values of the state the sample
+  // went back to; a new pressure or Kn lets it go on from there. The message goes once it does.
+  if (s.status == RunStatus::BlewUp && !s.message.empty()) {
+    if (!blowUpShown_) {
+      SessionSetup back = controls_->setup();
+      back.task.pressure = s.pressure;
+      back.experiment.config.material.kn = s.kn;
+      controls_->setSetup(back);
+      setup_ = back;
+    }
+    controls_->showMessage(tr("Blew up %1").arg(QString::fromStdString(s.message)), true);
+    blowUpShown_ = true;
+  } else if (blowUpShown_) {
+    controls_->showMessage(QString(), false);
+    blowUpShown_ = false;
+  }
   const QString title =
       tr("Elaston Workbench — %1 spheres, p = %2, Kn = %3").arg(s.spheres).arg(g(s.pressure)).arg(g(s.kn));
   if (title != windowTitle()) setWindowTitle(title);
@@ -876,10 +893,10 @@ void MainWindow::onRebuildRequested() {
 
 void MainWindow::updateActions() {
   const bool running = frame_ && frame_->status.running;
-  const bool blown = frame_ && frame_->status.status == RunStatus::BlewUp;
-  action(Action::Run)->setEnabled(!running && !blown);
+  // After a blow-up too: the sample is at its last good state and may go on from there.
+  action(Action::Run)->setEnabled(!running);
   action(Action::Pause)->setEnabled(running);
-  action(Action::Step)->setEnabled(!running && !blown);
+  action(Action::Step)->setEnabled(!running);
   const bool sweeping = sweep_->running();
   action(Action::RunSweep)->setEnabled(!sweeping);
   action(Action::CancelSweep)->setEnabled(sweeping);

@@ -170,6 +170,7 @@ class MainWindow : public QMainWindow {
   QString currentPath_, pendingSavePath_;
   QStringList sweepNotes_;
   bool interactiveSave_ = false;
+  bool blowUpShown_ = false;  ///< the panel shows a blow-up's message
 
   ControlPanel* controls_ = nullptr;
   view3d::ForceNetworkView* view_ = nullptr;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <sstream>
 
 #include "window/session_workers.h"
 
@@ -86,7 +87,7 @@ void SessionWorker::apply(Command& c) {
     } else if (std::holds_alternative<cmd::Run>(c)) {
       if (!session_) return;
       wantRun_ = true;
-      if (status_ == RunStatus::BlewUp) return;
+      resumeAfterBlowUp();
       running_ = status_ != RunStatus::Converged && status_ != RunStatus::StepLimit;
       if (!running_) publish();
     } else if (std::holds_alternative<cmd::Pause>(c)) {
@@ -95,7 +96,8 @@ void SessionWorker::apply(Command& c) {
       stepsLeft_ = 0;
       if (was) publish();
     } else if (auto* s = std::get_if<cmd::Step>(&c)) {
-      if (!session_ || status_ == RunStatus::BlewUp) return;
+      if (!session_) return;
+      resumeAfterBlowUp();
       wantRun_ = running_ = false;
       stepsLeft_ = std::max<std::int64_t>(1, s->steps);
     } else if (auto* p = std::get_if<cmd::SetPressure>(&c)) {
@@ -104,14 +106,14 @@ void SessionWorker::apply(Command& c) {
       for (std::size_t i = 0; i < 3; ++i) sigma[i] = p->pressure * setup_.experiment.stressRatio[i];
       session_->simulation().setTargetStress(sigma);
       setup_.task.pressure = p->pressure;
-      if (status_ == RunStatus::Converged) status_ = RunStatus::Running;
+      resumeAfterChange();
       if (wantRun_ && status_ == RunStatus::Running) running_ = true;
       publish();
     } else if (auto* k = std::get_if<cmd::SetKn>(&c)) {
       if (!session_) return;
       session_->simulation().setKn(k->kn);
       setup_.experiment.config.material.kn = k->kn;
-      if (status_ == RunStatus::Converged) status_ = RunStatus::Running;
+      resumeAfterChange();
       if (wantRun_ && status_ == RunStatus::Running) running_ = true;
       publish();
     } else if (auto* t = std::get_if<cmd::SetTolerances>(&c)) {
@@ -140,6 +142,22 @@ void SessionWorker::apply(Command& c) {
   } catch (const std::exception& ex) {
     fail(ex.what());
   }
+}
+
+void SessionWorker::resumeAfterChange() {
+  // A new target or stiffness: a sample at rest has to relax again, and one that blew up may go on from
+  // its last good state (what its message asked for).
+  resumeAfterBlowUp();
+  if (status_ == RunStatus::Converged) status_ = RunStatus::Running;
+}
+
+void SessionWorker::resumeAfterBlowUp() {
+  // The simulation is at its last good state: it may go on from there (with the same values it would
+  // blow up again, and say so again).
+  if (status_ != RunStatus::BlewUp) return;
+  message_.clear();
+  const Simulation& sim = session_->simulation();
+  status_ = sim.atEquilibrium(sim.observables(), tol_) ? RunStatus::Converged : RunStatus::Running;
 }
 
 void SessionWorker::scheduleTick() {
@@ -187,7 +205,21 @@ void SessionWorker::runChunk() {
     if (stepping) stepsLeft_ -= r.steps;
     if (r.status == RunStatus::BlewUp) {
       status_ = RunStatus::BlewUp;
-      message_ = r.message;
+      std::ostringstream m;
+      m << "at p = " << setup_.task.pressure << ", Kn = " << setup_.experiment.config.material.kn << ": "
+        << r.message;
+      // The engine went back to its last good state, configuration included (a checkpoint from before a
+      // live change has the old Kn and target): what the window shows and saves is that state's.
+      const SimulationConfig& restored = sim.config();
+      setup_.experiment.config.material.kn = restored.material.kn;
+      for (std::size_t i = 0; i < 3; ++i)
+        if (setup_.experiment.stressRatio[i] > 0) {
+          setup_.task.pressure = restored.walls.stress[i] / setup_.experiment.stressRatio[i];
+          break;
+        }
+      m << ". Back at the last good state: step " << sim.state().step << ", p = " << setup_.task.pressure
+        << ", Kn = " << restored.material.kn << ".";
+      message_ = m.str();
       running_ = wantRun_ = false;
       stepsLeft_ = 0;
       break;

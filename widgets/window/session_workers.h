@@ -103,6 +103,8 @@ class SessionWorker : public QObject {
  private:
   void apply(Command& c);
   void scheduleTick();
+  void resumeAfterChange();
+  void resumeAfterBlowUp();
   void runChunk();
   void publish();
   void fail(const std::string& message);
