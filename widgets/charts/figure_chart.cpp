@@ -500,11 +500,11 @@ void FigureChart::updateLegendPlacement() {
         // A point's error bar counts as the point: a legend over it hides the bar.
         if (!covered && isPoints && k < s.yError.size() && std::isfinite(s.yError[k]) && s.yError[k] > 0) {
           const double e = s.yError[k];
-          const double top = toPixel(s.x[k], s.y[k] + e).y();
+          const double barTop = toPixel(s.x[k], s.y[k] + e).y();
           const double lo = s.y[k] - e;
-          const double bottom = keep(s.x[k], lo) ? toPixel(s.x[k], lo).y() : area.bottom();
+          const double barBottom = keep(s.x[k], lo) ? toPixel(s.x[k], lo).y() : area.bottom();
           covered = at.x() >= grown.left() && at.x() <= grown.right() &&
-                    std::max(top, grown.top()) <= std::min(bottom, grown.bottom());
+                    std::max(barTop, grown.top()) <= std::min(barBottom, grown.bottom());
         }
         if (covered) ++inside;
       }
