@@ -8,6 +8,7 @@
 #include <QLogValueAxis>
 #include <QScatterSeries>
 #include <QValueAxis>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -178,8 +179,8 @@ TEST(FigureChart, InsideLegendAvoidsTheErrorBars) {
   FigureChart c;
   c.resize(600, 340);
   pipeline::FigureSpec spec;
-  pipeline::FigureSeries pts{"samples", Style::Points, {0.0, 0.007, 0.058}, {0.0, 0.005, 0.044},
-                             {0.0, 0.003, 0.021}, ""};
+  pipeline::FigureSeries pts{"samples",           Style::Points,       {0.0, 0.007, 0.058},
+                             {0.0, 0.005, 0.044}, {0.0, 0.003, 0.021}, ""};
   spec.series = {pts};
   spec.xMin = 0.0;
   spec.xMax = 0.06;
@@ -192,4 +193,33 @@ TEST(FigureChart, InsideLegendAvoidsTheErrorBars) {
   const QRectF lg = c.legend()->geometry();
   EXPECT_LT(lg.center().x(), area.center().x()) << "legend over the right-hand point's error bar";
   EXPECT_LT(lg.center().y(), area.center().y()) << "legend over the points at the bottom left";
+}
+
+TEST(FigureChart, ARangeChangedByDecadesNeverLaysOutMoreThanAFewTicks) {
+  // The live energy histogram going from E ~ 1e-4 to E ~ 10 in one update (a fast relaxation to 100x
+  // the pressure while the fits lagged behind): the new range was set under the old tick interval, and
+  // QtCharts laid out 1e5 tick labels at once (the window froze for ~150 s). Every range the axis
+  // takes is checked against the interval in place at that moment; then the other way round.
+  FigureChart c;
+  c.resize(800, 600);
+  pipeline::FigureSpec spec;
+  pipeline::FigureSeries pts{"points", Style::Points, {0.0, 0.5e-4, 1e-4}, {1.0, 2.0, 3.0}, {}, ""};
+  spec.series = {pts};
+  c.setSpec(spec);
+  auto* x = qobject_cast<QValueAxis*>(c.axes(Qt::Horizontal).value(0));
+  ASSERT_NE(x, nullptr);
+  double most = 0;
+  QObject::connect(x, &QValueAxis::rangeChanged, [&](qreal lo, qreal hi) {
+    if (x->tickInterval() > 0) most = std::max(most, (hi - lo) / x->tickInterval());
+  });
+  QObject::connect(x, &QValueAxis::tickIntervalChanged, [&](qreal step) {
+    if (step > 0) most = std::max(most, (x->max() - x->min()) / step);
+  });
+  c.setSeriesData(0, {0.0, 5.0, 10.0}, {1.0, 2.0, 3.0});
+  EXPECT_LT(most, 20.0) << "ticks laid out at once going up";
+  EXPECT_NEAR(x->max(), 10.5, 1.0);
+  most = 0;
+  c.setSeriesData(0, {0.0, 0.5e-4, 1e-4}, {1.0, 2.0, 3.0});
+  EXPECT_LT(most, 20.0) << "ticks laid out at once going down";
+  EXPECT_LT(x->max(), 2e-4);
 }

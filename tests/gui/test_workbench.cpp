@@ -500,8 +500,11 @@ TEST_F(Workbench, OutOfRangeValuesAreRefusedAtTheControl) {
 // status bar's message had no room and was not seen), shows the values of the state the sample went back
 // to (it kept the blown-up ones), and the sample goes on from there (Run stayed disabled for good).
 TEST_F(Workbench, ABlowUpIsExplainedAndTheSampleGoesOnFromItsLastGoodState) {
+  QElapsedTimer clock;
+  clock.start();
   rebuildAt(5, 0.8);
   runToEquilibrium();
+  std::printf("[ blow-up ] %lld ms: at rest at p = 1\n", (long long)clock.elapsed());
   ControlPanel* c = w->controlPanel();
   const auto gen = w->shownFrame()->status.generation;
   c->pressureBox()->setValue(100);  // p R / Kn = 5e-3 at Kn = 1e4: relaxes
@@ -510,7 +513,8 @@ TEST_F(Workbench, ABlowUpIsExplainedAndTheSampleGoesOnFromItsLastGoodState) {
         return f.status.pressure == 100 && !f.status.running && f.status.status == RunStatus::Converged;
       },
       180000));
-  std::printf("[ blow-up ] p = 100 at rest after step %lld\n", (long long)w->shownFrame()->status.step);
+  std::printf("[ blow-up ] %lld ms: p = 100 at rest after step %lld\n", (long long)clock.elapsed(),
+              (long long)w->shownFrame()->status.step);
   c->knBox()->setValue(5);  // the run goes on at once (it was running): p R / Kn = 10
   ASSERT_TRUE(waitFrame(
       [](const LiveFrame& f) { return f.status.status == RunStatus::BlewUp && !f.status.running; }, 120000))
@@ -520,7 +524,7 @@ TEST_F(Workbench, ABlowUpIsExplainedAndTheSampleGoesOnFromItsLastGoodState) {
     QTest::qWait(20);
   }
   const LiveStatus back = w->shownFrame()->status;
-  std::printf("[ blow-up ] blew up, back at step %lld\n", (long long)back.step);
+  std::printf("[ blow-up ] %lld ms: blew up, back at step %lld\n", (long long)clock.elapsed(), (long long)back.step);
   EXPECT_EQ(back.generation, gen);  // the same sample, not a rebuild
   const auto* message = c->findChild<QLabel*>(QStringLiteral("panelMessage"));
   ASSERT_NE(message, nullptr);
@@ -547,6 +551,8 @@ TEST_F(Workbench, ABlowUpIsExplainedAndTheSampleGoesOnFromItsLastGoodState) {
       << runStatusName(w->shownFrame()->status.status) << ": " << w->shownFrame()->status.message;
   EXPECT_EQ(w->shownFrame()->status.generation, gen);
   EXPECT_GE(w->shownFrame()->status.step, back.step);
+  std::printf("[ blow-up ] %lld ms: went on to equilibrium at step %lld\n", (long long)clock.elapsed(),
+              (long long)w->shownFrame()->status.step);
   for (int i = 0; i < 3; ++i) {
     QCoreApplication::processEvents();
     QTest::qWait(20);

@@ -381,8 +381,17 @@ void FigureChart::updateRanges() {
     if (fixedHi && finite(*fixedHi)) h = *fixedHi;
     if (!(h > l)) h = l + 1.0;
     const double step = niceStep(h - l, target);
-    a->setRange(l, h);
-    a->setTickInterval(step);
+    // QtCharts lays out the ticks of each change at once: a new range under the old interval (or the
+    // old range under the new one) can mean (h - l) / step of them. A live histogram going from
+    // E ~ 1e-4 to E ~ 10 in one frame made 1e5 tick labels and froze the window for minutes. So the
+    // coarser of the two intervals is always in place when a range is set.
+    if (step > a->tickInterval()) {
+      a->setTickInterval(step);
+      a->setRange(l, h);
+    } else {
+      a->setRange(l, h);
+      a->setTickInterval(step);
+    }
     a->setTickAnchor(l <= 0.0 && h >= 0.0 ? 0.0 : std::ceil(l / step) * step);
     const double lead = step / std::pow(10.0, std::floor(std::log10(step) + 1e-9));
     a->setMinorTickCount(lead < 1.5 ? 4 : lead < 3.5 ? 1 : 4);
