@@ -28,19 +28,21 @@ std::optional<std::string> Simulation::checkHealth(const Observables& o) const {
                                       currentAppliedStress(2, s_.time)}) *
                                 meanRadius_() / impl_->cp.kn
                           : 0.0;
+  auto smallerStep = [&] {
+    // A fixed step: dtFactor plays no part.
+    if (s_.config.integration.dt > 0) return std::string("set a smaller integration.dt");
+    std::ostringstream os;
+    os << "lower integration.dtFactor (now " << s_.config.integration.dtFactor
+       << ") or set a smaller integration.dt";
+    return os.str();
+  };
   auto cure = [&] {
     std::ostringstream os;
     if (pr > 0.05)
       os << "the pressure is too high for the stiffness (p R / kn = " << pr
          << ", where the letter's study has 1e-5 to 1e-3); lower the pressure or raise kn";
-    else {
-      os << "the time step " << s_.dt0 << " is too large for kn = " << impl_->cp.kn << "; ";
-      if (s_.config.integration.dt > 0)
-        os << "set a smaller integration.dt";  // a fixed step: dtFactor plays no part
-      else
-        os << "lower integration.dtFactor (now " << s_.config.integration.dtFactor
-           << ") or set a smaller integration.dt";
-    }
+    else
+      os << "the time step " << s_.dt0 << " is too large for kn = " << impl_->cp.kn << "; " << smallerStep();
     return os.str();
   };
   for (std::size_t i = 0; i < N; ++i) {
@@ -63,8 +65,7 @@ std::optional<std::string> Simulation::checkHealth(const Observables& o) const {
           if (pr > 0.05)
             os << cure();
           else
-            os << "the walls are too soft for the time step; lower integration.dtFactor (now "
-               << s_.config.integration.dtFactor << ") or raise material.wallKn";
+            os << "the walls are too soft for the time step; raise material.wallKn, or " << smallerStep();
           return os.str();
         }
       }

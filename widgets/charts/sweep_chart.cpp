@@ -65,8 +65,7 @@ SweepChart::SweepChart(QWidget* parent) : QWidget(parent) {
 
   betaView_ = makeView(betaChart_, this);
   energyView_ = makeView(energyChart_, this);
-  layout_ = new QBoxLayout(QBoxLayout::LeftToRight, this);
-  auto* layout = layout_;
+  auto* layout = layout_ = new QBoxLayout(QBoxLayout::LeftToRight, this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(4);
   layout->addWidget(betaView_, 1);

@@ -17,7 +17,6 @@
 #include <QOpenGLExtraFunctions>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
-#include <algorithm>
 #include <cstring>
 #include <vector>
 

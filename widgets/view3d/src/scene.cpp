@@ -648,31 +648,18 @@ double Scene::fitDistance(double aspect) const {
   cam->GetFocalPoint(fp);
   cam->GetPosition(pos);
   cam->GetViewUp(up);
-  auto sub = [](const double* a, const double* c) {
-    return std::array<double, 3>{a[0] - c[0], a[1] - c[1], a[2] - c[2]};
-  };
-  auto dotp = [](const std::array<double, 3>& a, const std::array<double, 3>& c) {
-    return a[0] * c[0] + a[1] * c[1] + a[2] * c[2];
-  };
-  auto unit = [&](std::array<double, 3> a) {
-    const double n = std::sqrt(dotp(a, a));
-    return n > 0 ? std::array<double, 3>{a[0] / n, a[1] / n, a[2] / n} : a;
-  };
-  auto crossp = [](const std::array<double, 3>& a, const std::array<double, 3>& c) {
-    return std::array<double, 3>{a[1] * c[2] - a[2] * c[1], a[2] * c[0] - a[0] * c[2],
-                                 a[0] * c[1] - a[1] * c[0]};
-  };
-  const auto v = unit(sub(fp, pos));  // from the camera to the focal point
-  const auto r = unit(crossp(v, {up[0], up[1], up[2]}));
-  const auto u = crossp(r, v);
+  const Vec3 focal{fp[0], fp[1], fp[2]};
+  auto unit = [](Vec3 a) { return a * (1.0 / std::max(norm(a), 1e-300)); };
+  const Vec3 v = unit(focal - Vec3{pos[0], pos[1], pos[2]});  // from the camera to the focal point
+  const Vec3 r = unit(cross(v, Vec3{up[0], up[1], up[2]}));
+  const Vec3 u = cross(r, v);
   const bool parallel = cam->GetParallelProjection() != 0;
   const double t = std::tan(0.5 * cam->GetViewAngle() * M_PI / 180.0);  // the view angle is vertical
   double need = 0;
   for (int k = 0; k < 8; ++k) {
-    const double c[3] = {(k & 1) ? b.hi.x : b.lo.x, (k & 2) ? b.hi.y : b.lo.y, (k & 4) ? b.hi.z : b.lo.z};
-    const auto d = sub(c, fp);
-    const double x = std::abs(dotp(d, r)) / (aspect * halfWidth), y = std::abs(dotp(d, u)),
-                 depth = dotp(d, v);
+    const Vec3 d =
+        Vec3{(k & 1) ? b.hi.x : b.lo.x, (k & 2) ? b.hi.y : b.lo.y, (k & 4) ? b.hi.z : b.lo.z} - focal;
+    const double x = std::abs(dot(d, r)) / (aspect * halfWidth), y = std::abs(dot(d, u)), depth = dot(d, v);
     // Parallel: the half-height that holds the corner; perspective: the distance from the focal point at
     // which the corner sits at kMargin of the half-height (or half-width) of the view.
     need = std::max(need, parallel ? std::max(x, y) / kMargin : std::max(x, y) / (kMargin * t) - depth);
