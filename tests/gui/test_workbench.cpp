@@ -479,16 +479,35 @@ TEST_F(Workbench, OutOfRangeValuesAreRefusedAtTheControl) {
   const double p = c->pressureBox()->value();
   EXPECT_TRUE(c->pressureBox()->toolTip().contains("Accepted"));
   EXPECT_TRUE(c->keepBox()->toolTip().contains("Accepted"));
-  // Typed values out of range do not reach the sample.
+  const auto* message = c->findChild<QLabel*>(QStringLiteral("panelMessage"));
+  ASSERT_NE(message, nullptr);
+  // Typed values out of range do not reach the sample, and the panel says what was refused and why
+  // (Qt alone puts the old value back without a word).
   c->pressureBox()->selectAll();
   QTest::keyClicks(c->pressureBox(), "-5");
   QTest::keyClick(c->pressureBox(), Qt::Key_Return);
   EXPECT_EQ(c->pressureBox()->value(), p);
+  EXPECT_TRUE(message->isVisibleTo(c));
+  for (const char* part : {"Pressure p = -5", "0.0001 to 1e+06", "Kept"})
+    EXPECT_TRUE(message->text().contains(QString::fromUtf8(part))) << message->text().toStdString();
+  // A refused keystroke: "1.7" cannot be typed into a field that ends at 1.
   c->keepBox()->selectAll();
   QTest::keyClicks(c->keepBox(), "1.7");
+  EXPECT_TRUE(message->text().contains("Kept fraction accepts 0.05 to 1")) << message->text().toStdString();
   QTest::keyClick(c->keepBox(), Qt::Key_Return);
   EXPECT_LE(c->keepBox()->value(), 1.0);
   EXPECT_EQ(w->currentSetup().task.pressure, p);
+  // Below the range at focus-out, in an integer field (focus moves only in the active window).
+  w->activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(w.get()));
+  const int seed = c->seedBox()->value();
+  c->seedBox()->setFocus();
+  c->seedBox()->selectAll();
+  QTest::keyClicks(c->seedBox(), "0");
+  c->pressureBox()->setFocus();
+  QApplication::processEvents();
+  EXPECT_EQ(c->seedBox()->value(), seed);
+  EXPECT_TRUE(message->text().contains("Seed = 0")) << message->text().toStdString();
   // A Kn the engine refuses through the worker (live): reported, the sample goes on.
   QSignalSpy err(w->controller(), &SessionController::error);
   w->controller()->setKn(-1);
@@ -524,7 +543,8 @@ TEST_F(Workbench, ABlowUpIsExplainedAndTheSampleGoesOnFromItsLastGoodState) {
     QTest::qWait(20);
   }
   const LiveStatus back = w->shownFrame()->status;
-  std::printf("[ blow-up ] %lld ms: blew up, back at step %lld\n", (long long)clock.elapsed(), (long long)back.step);
+  std::printf("[ blow-up ] %lld ms: blew up, back at step %lld\n", (long long)clock.elapsed(),
+              (long long)back.step);
   EXPECT_EQ(back.generation, gen);  // the same sample, not a rebuild
   const auto* message = c->findChild<QLabel*>(QStringLiteral("panelMessage"));
   ASSERT_NE(message, nullptr);

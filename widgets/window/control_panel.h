@@ -2,10 +2,13 @@
 // sample), sample parameters (lattice size, thinning, seed, relaxation method, friction: they rebuild the
 // sample) and the step size. Every field refuses values outside its accepted range (shown in its
 // tooltip); the assembled experiment is checked by Experiment::validate(), whose message is shown in
-// the panel, and a refused value is put back. GUI thread only.
+// the panel, and a refused value is put back. A typed value a field cannot take (out of its range, not a
+// number, a refused keystroke) is named in the panel with the accepted range, not silently put back.
+// GUI thread only.
 #pragma once
 
 #include <QDoubleSpinBox>
+#include <QHash>
 #include <QWidget>
 #include <cstdint>
 #include <string>
@@ -13,6 +16,7 @@
 
 #include "window/live_types.h"
 
+class QAbstractSpinBox;
 class QCheckBox;
 class QComboBox;
 class QLabel;
@@ -71,7 +75,19 @@ class ControlPanel : public QWidget {
   /// A sample parameter changed (coalesced over 300 ms of edits): rebuild with setup().
   void rebuildRequested();
 
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
  private:
+  struct Range {
+    QString name;
+    double lo, hi;
+  };
+  /// Reports what the user typed into box when the box cannot take it (at Return or focus-out, and
+  /// at a refused keystroke) instead of letting Qt put the old value back without a word.
+  void guard(QAbstractSpinBox* box, const QString& name, double lo, double hi);
+  void reportTyped(QAbstractSpinBox* box);
+
   bool accept(QWidget* source);
   void liveEdited(QWidget* source);
   void sampleEdited(QWidget* source);
@@ -85,6 +101,7 @@ class ControlPanel : public QWidget {
   QCheckBox* friction_;
   QLabel *derived_, *message_;
   QTimer* rebuildTimer_;
+  QHash<QObject*, Range> ranges_;
 };
 
 /// The relaxation method names the experiment accepts ("fire", "dashpot", ...), from its key registry.
