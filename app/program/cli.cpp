@@ -287,12 +287,16 @@ int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::o
   const CsvTable t = parseCsv(text, input);
   const int cf = t.column("force"), ce = t.column("energy"), co = t.column("overlap"), c1 = t.column("id1"),
             c2 = t.column("id2");
-  if (cf < 0 && ce < 0 && co < 0)
+  if (cf < 0 && ce < 0 && co < 0) {
+    // A LAMMPS `dump local` or a YADE text export is separated by blanks: say so rather than only
+    // "no column named force".
+    const bool blanks = t.header.size() == 1 && t.header[0].find_first_of(" \t") != std::string::npos;
     throw PipelineError(input + ": no column named force, energy or overlap (header: " + [&] {
       std::string h;
       for (auto& c : t.header) h += (h.empty() ? "" : ",") + c;
       return h;
-    }() + ")");
+    }() + ")" + (blanks ? "; the columns seem separated by blanks: accepted comma-separated columns" : ""));
+  }
   const bool haveKn = std::isfinite(kn);
   if (ce < 0 && !haveKn)
     throw PipelineError(input +

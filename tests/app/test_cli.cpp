@@ -332,11 +332,13 @@ TEST(Cli, AnalyzeReadsContactsFromAnywhere) {
   ASSERT_EQ(r.status, 0) << r.output;
   // Bad input, each refused with what is wrong named: no usable column; a negative force (row named);
   // energies needed without --kn; a bad --kn; overlaps only without --kn (the conversion that needs it);
-  // a header and no rows; a binary file (a state.h5 given by mistake).
+  // a header and no rows; blank-separated columns (a LAMMPS dump); a binary file (a state.h5 given by
+  // mistake).
   writeFileAtomic(d / "bad1.csv", "x,y\n1,2\n");
   writeFileAtomic(d / "bad2.csv", "force\n1\n-2\n");
   writeFileAtomic(d / "ov.csv", "overlap\n0.001\n");
   writeFileAtomic(d / "empty.csv", "force\n");
+  writeFileAtomic(d / "blanks.csv", "id1 id2 force\n1 2 0.5\n");
   const struct {
     std::string args, expect;
   } refused[] = {{(d / "bad1.csv") + " --kn 1e4", "force, energy or overlap"},
@@ -346,6 +348,7 @@ TEST(Cli, AnalyzeReadsContactsFromAnywhere) {
                  {(d / "forces.csv") + " --kn abc", "--kn abc is not a number"},
                  {d / "ov.csv", "E = Kn overlap^2 / 2"},
                  {(d / "empty.csv") + " --kn 1e4", "empty.csv: no contacts"},
+                 {(d / "blanks.csv") + " --kn 1e4", "separated by blanks: accepted comma-separated"},
                  {(d / "q/samples/p02_s00/state.h5") + " --kn 1e4", "binary file (HDF5)"}};
   for (const auto& c : refused) {
     r = run("analyze " + c.args + " --out " + (d / "c"));
