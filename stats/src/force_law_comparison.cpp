@@ -198,7 +198,8 @@ ForceLawComparison compareForceLaws(std::span<const double> forces, const ForceL
   c.ok = byAicc.best >= 0;
   std::string failed;
   for (const ForceLawScore& s : c.scores)
-    if (!s.ok) failed += std::string(" Not fitted: ") + displayName(s.law) + " (" + s.message + ").";
+    if (!s.ok)
+      failed += std::string(" Not fitted: ") + displayName(s.law) + " (" + reasonText(s.message) + ").";
   if (!c.ok) {
     c.verdict = "No law could be fitted." + failed;
     return c;
@@ -269,7 +270,7 @@ ForceLawComparison compareForceLaws(std::span<const double> forces, const ForceL
            ", k = " + withError(c.tail.c, c.tail.cError) + " from " + std::to_string(c.tail.nTail) +
            " values.";
     else
-      v += " Tail not fitted: " + c.tailMessage;
+      v += " Tail not fitted: " + reasonText(c.tailMessage);
   }
   c.verdict = v;
   return c;

@@ -1,6 +1,7 @@
 #include "elaston/stats/format.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -66,6 +67,22 @@ const char* displayName(ForceLawKind law) {
       return "Mueth-Jaeger-Nagel";
   }
   return "?";
+}
+
+std::string reasonText(const std::string& message) {
+  // An identifier (letters, digits, '_', ':' as in a qualified name, starting with a letter) that has a
+  // capital or a '_' inside it (a function name, not an English word such as "note"), then ": ".
+  const std::size_t colon = message.find(": ");
+  if (colon == std::string::npos || colon == 0) return message;
+  const std::string head = message.substr(0, colon);
+  if (!std::isalpha(static_cast<unsigned char>(head[0]))) return message;
+  bool code = false;
+  for (std::size_t i = 0; i < head.size(); ++i) {
+    const unsigned char ch = static_cast<unsigned char>(head[i]);
+    if (!(std::isalnum(ch) || ch == '_' || ch == ':')) return message;
+    if (i > 0 && (std::isupper(ch) || ch == '_' || ch == ':')) code = true;
+  }
+  return code ? message.substr(colon + 2) : message;
 }
 
 }  // namespace elaston::stats

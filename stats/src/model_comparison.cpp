@@ -49,12 +49,12 @@ ModelComparison compareModels(std::span<const double> energies, const MlOptions&
     beNote +=
         "; BE indistinguishable from its MB limit (mu -> -inf): same likelihood as MB within 1.35, so "
         "AICc/BIC rightly charge BE for the extra parameter";
-  if (!c.boseEinstein.ok) beNote += "; fit failed: " + c.boseEinstein.message;
+  if (!c.boseEinstein.ok) beNote += "; fit failed: " + reasonText(c.boseEinstein.message);
   std::string gNote = "k = 2 (shape, rate); MB is the special case shape = 3/2";
   if (c.gamma.ok)
     gNote += " (fitted shape " + withError(c.gamma.shape, c.gamma.shapeError) + ")";
   else
-    gNote += "; fit failed: " + c.gamma.message;
+    gNote += "; fit failed: " + reasonText(c.gamma.message);
   c.scores.push_back(scoreOf(ModelKind::BoseEinstein, c.boseEinstein.ok, c.boseEinstein.quality, beNote));
   c.scores.push_back(scoreOf(ModelKind::MaxwellBoltzmann, c.maxwellBoltzmann.ok, c.maxwellBoltzmann.quality,
                              "k = 1 (beta)"));

@@ -96,7 +96,7 @@ TailFit fitForceTail(std::span<const double> forces, const TailFitOptions& optio
     detail::fail(where, std::to_string(d.f.size()) + " forces lie above threshold " + detail::fmt(d.f0) +
                             " <F>; at least " +
                             std::to_string(std::max<std::size_t>(options.minTailPoints, 3)) +
-                            " are needed (lower the threshold)");
+                            " are needed (a lower threshold or more contacts)");
   bool allEqual = true;
   for (double v : d.f) allEqual = allEqual && v == d.f[0];
   if (allEqual) detail::fail(where, "all tail forces are equal; the tail shape is undefined");

@@ -51,7 +51,8 @@ TEST(FigureText, LawsAreNamedInProseAndByIdentifierInFiles) {
 // "+-", and the counts in the right number.
 void expectProse(const std::string& text) {
   for (const char* id :
-       {"BoseEinstein", "MaxwellBoltzmann", "MuethJaegerNagel", "QModel", "+-", "bootstrapGoodnessOfFit"})
+       {"BoseEinstein", "MaxwellBoltzmann", "MuethJaegerNagel", "QModel", "+-", "bootstrapGoodnessOfFit",
+        "fitForceTail", "fitQModelMl", "fitRadjaiMl", "fitMuethMl"})
     EXPECT_EQ(text.find(id), std::string::npos) << id << " in: " << text;
 }
 
@@ -78,4 +79,32 @@ TEST(FigureText, FitSummariesAreWrittenForPeople) {
   EXPECT_NE(fl.verdict.find(" 1 zero force dropped."), std::string::npos) << fl.verdict;
   EXPECT_NE(fl.verdict.find("alpha = " + withError(fl.tail.alpha, fl.tail.alphaError)), std::string::npos)
       << fl.verdict;
+}
+
+TEST(FigureText, ALibraryMessageReadsAsAReason) {
+  EXPECT_EQ(es::reasonText("fitForceTail: 5 forces lie above threshold 1 <F>"),
+            "5 forces lie above threshold 1 <F>");
+  EXPECT_EQ(es::reasonText("fitQModelMl: Newton on N did not converge"), "Newton on N did not converge");
+  EXPECT_EQ(es::reasonText("stats::fit_x: bad"), "bad");
+  // Prose with a colon is left alone: only a code identifier is taken off.
+  for (const char* prose :
+       {"note: this stays", "Tail not fitted: 5 forces", "k = 2: beta", "", "fitForceTail"})
+    EXPECT_EQ(es::reasonText(prose), prose);
+}
+
+// A fit that cannot be made is explained without the library's function names: a tail above every force
+// (the window's 7-sphere sample had 5 forces above <F> for 20 needed).
+TEST(FigureText, AFailedTailFitIsExplainedInProse) {
+  es::Rng rng(5);
+  const auto f = es::sampleQModel(es::QModelLaw(3.0), 200, rng);
+  es::ForceLawOptions o;
+  o.tail.threshold = 4.0;
+  o.tail.minTailPoints = 20;
+  const auto c = es::compareForceLaws(f, o);
+  ASSERT_TRUE(c.ok);
+  ASSERT_FALSE(c.tailFitted);
+  expectProse(c.verdict);
+  EXPECT_NE(c.verdict.find("Tail not fitted: "), std::string::npos) << c.verdict;
+  EXPECT_NE(c.verdict.find(" are needed (a lower threshold or more contacts)"), std::string::npos)
+      << c.verdict;
 }

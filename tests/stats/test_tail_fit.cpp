@@ -115,7 +115,7 @@ TEST(TailFit, BadInput) {
         es::TailFitOptions{4.0, 0.0, 20});
     FAIL();
   } catch (const es::InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("lower the threshold"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("a lower threshold or more contacts"), std::string::npos) << e.what();
   }
 }
 

@@ -14,7 +14,9 @@ namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
-std::string joinNotes(const std::string& a, const std::string& b) {
+// Notes are read by people: the library's messages lose their "functionName: " prefix.
+std::string joinNotes(const std::string& first, const std::string& second) {
+  const std::string a = stats::reasonText(first), b = stats::reasonText(second);
   if (a.empty()) return b;
   if (b.empty() || a == b) return a;
   return a + "\n" + b;

@@ -23,4 +23,9 @@ std::string withError(double value, double error);
 const char* displayName(ModelKind model);
 const char* displayName(ForceLawKind law);
 
+/// A fit's or a check's message as a reason in prose: without the leading "functionName: " that the
+/// library's messages carry for programmers ("fitForceTail: 5 forces lie above ..." reads "5 forces lie
+/// above ..."). Other text is returned unchanged.
+std::string reasonText(const std::string& message);
+
 }  // namespace elaston::stats
