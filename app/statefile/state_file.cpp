@@ -843,6 +843,19 @@ void writeStateFile(const std::string& path, const State& state, const StateFile
   const std::string tmp = path + ".tmp";
   const std::string prefix = "cannot write state file " + path + ": ";
   if (auto e = inconsistency(state)) throw PipelineError(prefix + "inconsistent state: " + *e);
+  // The common mistakes in plain words (HDF5's own text for them is a dump of flags and errno).
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  const std::string folder = parent.empty() ? std::string(".") : parent.string();
+  {
+    std::error_code ec;
+    const auto st = std::filesystem::status(folder, ec);
+    if (!std::filesystem::exists(st))
+      throw PipelineError(prefix + "the folder " + folder + " does not exist");
+    if (!std::filesystem::is_directory(st)) throw PipelineError(prefix + folder + " is not a folder");
+    if (::access(folder.c_str(), W_OK) != 0)
+      throw PipelineError(prefix + "the folder " + folder + " is not writable (" + std::strerror(errno) +
+                          ")");
+  }
   bool created = false;
   try {
     {
@@ -859,8 +872,7 @@ void writeStateFile(const std::string& path, const State& state, const StateFile
     syncPath(tmp, O_RDONLY);
     if (std::rename(tmp.c_str(), path.c_str()) != 0)
       throw std::system_error(errno, std::generic_category(), "rename " + tmp + " -> " + path);
-    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-    syncPath(dir.empty() ? std::string(".") : dir.string(), O_RDONLY | O_DIRECTORY);
+    syncPath(folder, O_RDONLY | O_DIRECTORY);
   } catch (const std::exception& e) {
     if (created) {
       std::error_code ec;

@@ -288,9 +288,28 @@ TEST_F(BadFiles, UnwritableDirectoryKeepsTheOldFile) {
   test::expectSameState(state_, readStateFile(path_).state);
 }
 
-// Proves: a directory that does not exist gives an error naming the path.
+// Proves: a directory that does not exist gives an error naming the path and saying so in plain words
+// (HDF5's own text was "unable to open file: name = '...', errno = 2, ..., flags = 13, o_flags = 242").
 TEST_F(BadFiles, MissingDirectory) {
   expectWriteFails(dir_.path("no/such/dir/state.h5"), state_);
+  try {
+    writeStateFile(dir_.path("no/such/dir/state.h5"), state_, {});
+    ADD_FAILURE() << "written into a missing folder";
+  } catch (const PipelineError& e) {
+    EXPECT_NE(std::string(e.what()).find("the folder " + dir_.path("no/such/dir") + " does not exist"),
+              std::string::npos)
+        << e.what();
+    EXPECT_EQ(std::string(e.what()).find("o_flags"), std::string::npos) << e.what();
+  }
+  // A file where the folder should be.
+  { std::ofstream(dir_.path("plain")) << "x"; }
+  try {
+    writeStateFile(dir_.path("plain/state.h5"), state_, {});
+    ADD_FAILURE() << "written under a file";
+  } catch (const PipelineError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir_.path("plain") + " is not a folder"), std::string::npos)
+        << e.what();
+  }
 }
 
 // Proves: when the temporary name is taken (here by a directory) the write fails, the old file is
