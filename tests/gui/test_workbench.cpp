@@ -400,6 +400,9 @@ TEST_F(Workbench, TheViewIsNotBlankAndShowsTheColourBar) {
 TEST_F(Workbench, EventLoopStaysResponsiveWhile1e4SpheresAreSimulated) {
   rebuildAt(21, 0.8);
   ASSERT_GE(w->shownFrame()->status.spheres, 10000);
+  // The view draws the strong network only, and says so where there is room for it.
+  EXPECT_TRUE(w->pickLabel()->text().contains("showing the strong force network"))
+      << w->pickLabel()->text().toStdString();
   w->action(MainWindow::Action::Run)->trigger();
   ASSERT_TRUE(waitFrame([](const LiveFrame& f) { return f.status.running && f.status.step > 0; }, 60000));
   // Let the first frames (the first VTK render of a new scene costs ~1 s) and the first fits pass.

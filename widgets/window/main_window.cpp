@@ -654,10 +654,10 @@ SessionSetup MainWindow::currentSetup() const {
 void MainWindow::onFrame(std::shared_ptr<const LiveFrame> frame) {
   const bool newSample = !frame_ || frame->status.generation != frame_->status.generation;
   frame_ = frame;
-  showInView(frame->snapshot, newSample);
+  if (newSample) pickLabel_->setText(tr("Click a sphere or a force chain to read it."));
+  showInView(frame->snapshot, newSample);  // a large sample says there what the view leaves out
   if (newSample) {
     generation_ = frame->status.generation;
-    pickLabel_->setText(tr("Click a sphere or a force chain to read it."));
     if (!fits_ || fits_->generation != generation_) {
       energyChart_->clearCurves();
       forceChart_->clearCurves();
@@ -717,10 +717,10 @@ void MainWindow::showInView(std::shared_ptr<const Snapshot> snapshot, bool newSa
     const auto n = snapshot ? snapshot->positions.size() : 0;
     if (n > kLargeSample && threshold_->value() == 0) {
       threshold_->setValue(10);
-      statusBar()->showMessage(tr("%1 spheres: showing the strong force network (F > ⟨F⟩); move the chain "
-                                  "threshold to 0 to draw every contact")
-                                   .arg(n),
-                               10000);
+      // Under the view, where it stays until a pick (the status bar had room for its first 40 characters).
+      pickLabel_->setText(tr("%1 spheres: showing the strong force network (F > ⟨F⟩); move the chain "
+                             "threshold to 0 to draw every contact. Click a sphere or a chain to read it.")
+                              .arg(n));
     }
     viewPending_.reset();
     viewTimer_->stop();
