@@ -53,6 +53,11 @@ TEST(ChartStyle, TicksAndLabelFormats) {
   EXPECT_EQ(logLabelFormat(1e-3, 1e2), "%g");
   EXPECT_EQ(logLabelFormat(1e-4, 1e5), "%g");
   EXPECT_EQ(logLabelFormat(1e-6, 1.0), "%.0e");
+  // The decades shown decide, not the range's ends: 5e-5 .. 1 shows 1e-4 ... 1, all with plain digits.
+  EXPECT_EQ(logLabelFormat(5e-5, 1.0), "%g");
+  EXPECT_EQ(logLabelFormat(0.05, 3e5), "%g");
+  EXPECT_EQ(logLabelFormat(5e-6, 1.0), "%.0e");
+  EXPECT_EQ(logLabelFormat(0.05, 1.2e6), "%.0e");
 }
 
 TEST(ChartStyle, PaletteIsDistinctAndColoursParse) {

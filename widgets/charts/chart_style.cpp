@@ -147,7 +147,13 @@ QString linearLabelFormat(double lo, double hi, double step) {
 }
 
 QString logLabelFormat(double lo, double hi) {
-  return (lo >= 0.999e-4 && hi <= 1.001e5) ? QStringLiteral("%g") : QStringLiteral("%.0e");
+  // The labels are the decades inside [lo, hi]: plain digits ("0.0001" ... "10000") when every one of
+  // them has them, else exponents for all ("1e-05"; a mixed axis reads badly). Judged on the range's
+  // bounds, an axis from 5e-5 to 1 wrote "1e+00" ... "1e-04" for ticks that all have plain forms.
+  if (!(lo > 0.0) || !(hi >= lo) || !std::isfinite(hi)) return QStringLiteral("%g");
+  const double first = std::pow(10.0, std::ceil(std::log10(lo) - 1e-9));
+  const double last = std::pow(10.0, std::floor(std::log10(hi) + 1e-9));
+  return (first >= 0.999e-4 && last <= 1.001e5) ? QStringLiteral("%g") : QStringLiteral("%.0e");
 }
 
 QString formatNumber(double value, int digits) {
