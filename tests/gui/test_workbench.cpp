@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDialog>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
@@ -516,6 +517,38 @@ TEST_F(Workbench, OutOfRangeValuesAreRefusedAtTheControl) {
   w->controller()->setKn(-1);
   ASSERT_TRUE(err.wait(10000));
   EXPECT_TRUE(err.at(0).at(0).toString().contains("material.kn")) << err.at(0).at(0).toString().toStdString();
+}
+
+// The sweep dialog says what it refuses, and Return on a refused value does not run the sweep with the
+// old one (the dialog's default button used to take the Return after Qt had put the old value back).
+TEST_F(Workbench, TheSweepDialogSaysWhatItRefusesAndDoesNotGoOnWithTheOldValue) {
+  bool checked = false;
+  QTimer::singleShot(300, [&] {
+    auto* dlg = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+    ASSERT_NE(dlg, nullptr) << "no sweep dialog";
+    for (QLineEdit* e : dlg->findChildren<QLineEdit*>())  // the folder: a scratch one, should it run
+      if (!qobject_cast<QAbstractSpinBox*>(e->parentWidget())) e->setText(dir.filePath("sweep"));
+    const auto boxes = dlg->findChildren<LogSpinBox*>();
+    ASSERT_EQ(boxes.size(), 2);
+    LogSpinBox* first = boxes[0];
+    const double before = first->value();
+    first->selectAll();
+    QTest::keyClicks(first, "-3");
+    QTest::keyClick(first, Qt::Key_Return);
+    const auto* message = dlg->findChild<QLabel*>(QStringLiteral("sweepDialogMessage"));
+    ASSERT_NE(message, nullptr);
+    EXPECT_TRUE(message->text().contains("First pressure = -3")) << message->text().toStdString();
+    EXPECT_TRUE(message->text().contains("accepted: 0.0001 to 1e+06")) << message->text().toStdString();
+    EXPECT_TRUE(dlg->isVisible()) << "the dialog went on";
+    EXPECT_FALSE(w->sweepRunning());
+    EXPECT_EQ(first->value(), before);
+    checked = true;
+    dlg->reject();
+  });
+  w->action(MainWindow::Action::RunSweep)->trigger();
+  EXPECT_TRUE(checked);
+  EXPECT_FALSE(w->sweepRunning());
+  EXPECT_FALSE(QDir(dir.filePath("sweep")).exists());
 }
 
 // A blow-up in the window (Kn = 5 at p = 100: p R / Kn = 10). The panel says why and what to do (the

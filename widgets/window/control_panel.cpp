@@ -99,6 +99,72 @@ LogSpinBox* logBox(QWidget* parent, double lo, double hi, double factor) {
 
 }  // namespace
 
+// ---- TypedValueGuard
+// ------------------------------------------------------------------------------------------
+
+namespace {
+struct BoxRange {
+  double lo = 0, hi = 0, value = 0;
+  QString prefix, suffix;
+};
+BoxRange rangeOf(const QAbstractSpinBox* box) {
+  if (auto* d = qobject_cast<const QDoubleSpinBox*>(box))
+    return {d->minimum(), d->maximum(), d->value(), d->prefix(), d->suffix()};
+  if (auto* i = qobject_cast<const QSpinBox*>(box))
+    return {double(i->minimum()), double(i->maximum()), double(i->value()), i->prefix(), i->suffix()};
+  return {};
+}
+QString number(double v) {
+  return QString::number(v, 'g', 6);
+}
+}  // namespace
+
+TypedValueGuard::TypedValueGuard(Report report, QObject* parent)
+    : QObject(parent), report_(std::move(report)) {}
+
+void TypedValueGuard::watch(QAbstractSpinBox* box, const QString& name) {
+  names_.insert(box, name);
+  box->installEventFilter(this);
+  // A keystroke the field's validator refuses (e.g. "1.7" in a field that ends at 1) does nothing in Qt.
+  if (auto* edit = box->findChild<QLineEdit*>()) {
+    connect(edit, &QLineEdit::inputRejected, this, [this, box] {
+      const BoxRange r = rangeOf(box);
+      report_(tr("%1 accepts %2 to %3: that key was refused.")
+                  .arg(names_.value(box), number(r.lo), number(r.hi)));
+    });
+  }
+}
+
+bool TypedValueGuard::reportTyped(QAbstractSpinBox* box) {
+  auto* edit = box->findChild<QLineEdit*>();
+  if (!edit) return false;
+  QString text = edit->text();
+  int pos = edit->cursorPosition();
+  if (box->validate(text, pos) == QValidator::Acceptable) return false;
+  const BoxRange r = rangeOf(box);
+  QString shown = text;
+  if (!r.suffix.isEmpty()) shown.remove(r.suffix);
+  if (!r.prefix.isEmpty()) shown.remove(r.prefix);
+  shown = shown.trimmed();
+  const QString name = names_.value(box);
+  const QString what = shown.isEmpty() ? tr("an empty %1").arg(name) : tr("%1 = %2").arg(name, shown);
+  report_(
+      tr("Refused: %1; accepted: %2 to %3. Kept %4.").arg(what, number(r.lo), number(r.hi), number(r.value)));
+  return true;
+}
+
+bool TypedValueGuard::eventFilter(QObject* watched, QEvent* event) {
+  if (auto* box = qobject_cast<QAbstractSpinBox*>(watched); box && names_.contains(box)) {
+    if (event->type() == QEvent::FocusOut) {
+      reportTyped(box);  // Qt then puts the old value back
+    } else if (event->type() == QEvent::KeyPress) {
+      const int key = static_cast<QKeyEvent*>(event)->key();
+      if ((key == Qt::Key_Return || key == Qt::Key_Enter) && reportTyped(box)) return true;
+    }
+  }
+  return QObject::eventFilter(watched, event);
+}
+
 // ---- ControlPanel
 // ------------------------------------------------------------------------------------------
 
@@ -227,66 +293,18 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
     sampleEdited(friction_);
   });
 
-  guard(pressure_, tr("Pressure p"), 1e-4, 1e6);
-  guard(kn_, tr("Stiffness Kn"), 1.0, 1e9);
-  guard(tolUnbalanced_, tr("Unbalanced force tol."), 1e-8, 0.5);
-  guard(tolKinetic_, tr("Energy ratio tol."), 1e-12, 0.5);
-  guard(size_, tr("Lattice size L"), 2.0, 40.0);
-  guard(keep_, tr("Kept fraction"), 0.05, 1.0);
-  guard(seed_, tr("Seed"), 1, std::numeric_limits<int>::max());
-  guard(mu_, tr("Friction μ"), 0.01, 2.0);
-  guard(stepSize_, tr("Steps per Step"), 1, 1e6);
+  auto* typed = new TypedValueGuard([this](const QString& m) { showMessage(m, true); }, this);
+  typed->watch(pressure_, tr("Pressure p"));
+  typed->watch(kn_, tr("Stiffness Kn"));
+  typed->watch(tolUnbalanced_, tr("Unbalanced force tol."));
+  typed->watch(tolKinetic_, tr("Energy ratio tol."));
+  typed->watch(size_, tr("Lattice size L"));
+  typed->watch(keep_, tr("Kept fraction"));
+  typed->watch(seed_, tr("Seed"));
+  typed->watch(mu_, tr("Friction μ"));
+  typed->watch(stepSize_, tr("Steps per Step"));
 
   setSetup(presetSetup("paper"));
-}
-
-void ControlPanel::guard(QAbstractSpinBox* box, const QString& name, double lo, double hi) {
-  ranges_.insert(box, Range{name, lo, hi});
-  box->installEventFilter(this);
-  // A keystroke the field's validator refuses (e.g. "1.7" in a field that ends at 1) does nothing in Qt.
-  if (auto* edit = box->findChild<QLineEdit*>()) {
-    connect(edit, &QLineEdit::inputRejected, this, [this, box] {
-      const Range& r = ranges_[box];
-      showMessage(tr("%1 accepts %2 to %3: that key was refused.")
-                      .arg(r.name, QString::number(r.lo, 'g', 6), QString::number(r.hi, 'g', 6)),
-                  true);
-    });
-  }
-}
-
-void ControlPanel::reportTyped(QAbstractSpinBox* box) {
-  auto* edit = box->findChild<QLineEdit*>();
-  if (!edit) return;
-  QString text = edit->text();
-  int pos = edit->cursorPosition();
-  if (box->validate(text, pos) == QValidator::Acceptable) return;
-  // Qt is about to put the old value back (or clamp it): say what was refused and why.
-  const Range& r = ranges_[box];
-  double kept = 0;
-  if (auto* d = qobject_cast<QDoubleSpinBox*>(box))
-    kept = d->value();
-  else if (auto* i = qobject_cast<QSpinBox*>(box))
-    kept = i->value();
-  QString typed = text;
-  if (auto* d = qobject_cast<QDoubleSpinBox*>(box)) typed.remove(d->suffix()).remove(d->prefix());
-  typed = typed.trimmed();
-  const QString what = typed.isEmpty() ? tr("an empty %1").arg(r.name) : tr("%1 = %2").arg(r.name, typed);
-  showMessage(tr("Refused: %1; accepted: %2 to %3. Kept %4.")
-                  .arg(what, QString::number(r.lo, 'g', 6), QString::number(r.hi, 'g', 6),
-                       QString::number(kept, 'g', 6)),
-              true);
-}
-
-bool ControlPanel::eventFilter(QObject* watched, QEvent* event) {
-  if (auto* box = qobject_cast<QAbstractSpinBox*>(watched); box && ranges_.contains(box)) {
-    if (event->type() == QEvent::FocusOut) {
-      reportTyped(box);
-    } else if (event->type() == QEvent::KeyPress) {
-      const int key = static_cast<QKeyEvent*>(event)->key();
-      if (key == Qt::Key_Return || key == Qt::Key_Enter) reportTyped(box);
-    }
-  }
-  return QWidget::eventFilter(watched, event);
 }
 
 void ControlPanel::setSetup(const SessionSetup& setup) {

@@ -11,6 +11,7 @@
 #include <QHash>
 #include <QWidget>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,30 @@ class LogSpinBox : public QDoubleSpinBox {
 
  private:
   double factor_ = 2.0;
+};
+
+/// Says what the user typed into a spin box when the box cannot take it -- out of its range, not a number,
+/// a refused keystroke -- instead of letting Qt put the old value back without a word. The message names
+/// the field, the typed text, the box's range and the value kept. Return on such text is taken (so a
+/// dialog's default button does not go on with the old value) and the text stays to be corrected; leaving
+/// the field puts the old value back, as Qt does.
+class TypedValueGuard : public QObject {
+  Q_OBJECT
+
+ public:
+  using Report = std::function<void(const QString& message)>;
+  TypedValueGuard(Report report, QObject* parent);
+  /// Watches a QSpinBox or QDoubleSpinBox (its range is read from it when a value is refused).
+  void watch(QAbstractSpinBox* box, const QString& name);
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  /// True when the box's text was refused (and reported).
+  bool reportTyped(QAbstractSpinBox* box);
+  Report report_;
+  QHash<QObject*, QString> names_;
 };
 
 class ControlPanel : public QWidget {
@@ -75,19 +100,7 @@ class ControlPanel : public QWidget {
   /// A sample parameter changed (coalesced over 300 ms of edits): rebuild with setup().
   void rebuildRequested();
 
- protected:
-  bool eventFilter(QObject* watched, QEvent* event) override;
-
  private:
-  struct Range {
-    QString name;
-    double lo, hi;
-  };
-  /// Reports what the user typed into box when the box cannot take it (at Return or focus-out, and
-  /// at a refused keystroke) instead of letting Qt put the old value back without a word.
-  void guard(QAbstractSpinBox* box, const QString& name, double lo, double hi);
-  void reportTyped(QAbstractSpinBox* box);
-
   bool accept(QWidget* source);
   void liveEdited(QWidget* source);
   void sampleEdited(QWidget* source);
@@ -101,7 +114,6 @@ class ControlPanel : public QWidget {
   QCheckBox* friction_;
   QLabel *derived_, *message_;
   QTimer* rebuildTimer_;
-  QHash<QObject*, Range> ranges_;
 };
 
 /// The relaxation method names the experiment accepts ("fire", "dashpot", ...), from its key registry.
