@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -138,6 +139,14 @@ struct Hdf<std::uint64_t> {
 };
 
 /// Variable-length UTF-8 string: h5py reads such an attribute as a Python str.
+template <>
+struct Hdf<std::uint8_t> {
+  static const H5::PredType& file() { return H5::PredType::STD_U8LE; }
+  static const H5::PredType& mem() { return H5::PredType::NATIVE_UINT8; }
+  static constexpr H5T_class_t cls = H5T_INTEGER;
+  static constexpr bool isSigned = false;
+};
+
 H5::StrType utf8Type() {
   H5::StrType t(H5::PredType::C_S1, H5T_VARIABLE);
   t.setCset(H5T_CSET_UTF8);
@@ -839,10 +848,14 @@ void syncPath(const std::string& p, int flags) {
 
 }  // namespace
 
-void writeStateFile(const std::string& path, const State& state, const StateFileMeta& meta) {
+namespace {
+
+/// Writes an HDF5 file atomically: `body` fills `path + ".tmp"`, which is then closed, flushed to disk
+/// and renamed onto `path`. On any failure the temporary file is removed, a file at `path` is left as it
+/// was, and PipelineError says `prefix` + the cause.
+void writeHdf5Atomically(const std::string& path, const std::string& prefix,
+                         const std::function<void(H5::H5File&)>& body) {
   const std::string tmp = path + ".tmp";
-  const std::string prefix = "cannot write state file " + path + ": ";
-  if (auto e = inconsistency(state)) throw PipelineError(prefix + "inconsistent state: " + *e);
   // The common mistakes in plain words (HDF5's own text for them is a dump of flags and errno).
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   const std::string folder = parent.empty() ? std::string(".") : parent.string();
@@ -863,7 +876,7 @@ void writeStateFile(const std::string& path, const State& state, const StateFile
       try {
         H5::H5File f(tmp, H5F_ACC_TRUNC);
         created = true;
-        writeAll(f, state, meta);
+        body(f);
         f.close();
       } catch (const H5::Exception& e) {
         throw FileProblem((created ? "" : "cannot create " + tmp + ": ") + hdf5Detail(e));
@@ -886,6 +899,112 @@ void writeStateFile(const std::string& path, const State& state, const StateFile
     }
     throw PipelineError(prefix + hdf5Detail(e));
   }
+}
+
+/// A fixed-length ASCII string attribute (VTK's HDF reader reads the Type attribute as one).
+void putFixedString(H5::H5Object& o, const char* name, const std::string& v) {
+  H5::StrType t(H5::PredType::C_S1, v.size());
+  t.setStrpad(H5T_STR_NULLPAD);
+  H5::Attribute a = o.createAttribute(name, t, H5::DataSpace(H5S_SCALAR));
+  a.write(t, v.data());
+}
+
+}  // namespace
+
+void writeStateFile(const std::string& path, const State& state, const StateFileMeta& meta) {
+  const std::string prefix = "cannot write state file " + path + ": ";
+  if (auto e = inconsistency(state)) throw PipelineError(prefix + "inconsistent state: " + *e);
+  writeHdf5Atomically(path, prefix, [&](H5::H5File& f) { writeAll(f, state, meta); });
+}
+
+void writeNetworkFile(const std::string& path, const Snapshot& snap, const NetworkFileMeta& meta) {
+  const std::string prefix = "cannot write network file " + path + ": ";
+  const auto N = static_cast<std::int64_t>(snap.positions.size());
+  if (snap.radii.size() != snap.positions.size())
+    throw PipelineError(prefix + "the snapshot has " + std::to_string(snap.radii.size()) + " radii for " +
+                        std::to_string(N) + " spheres");
+  // Points: the spheres (row = sample id), then one point per wall contact: where the sphere touches
+  // the wall (its centre minus the branch vector). Cells: one line per elaston, in elastons.csv's order.
+  std::vector<Vec3> points(snap.positions);
+  std::vector<double> radius(snap.radii);
+  std::vector<std::int64_t> pointId(static_cast<std::size_t>(N)), contacts(static_cast<std::size_t>(N), 0);
+  for (std::int64_t i = 0; i < N; ++i) pointId[static_cast<std::size_t>(i)] = i;
+  const std::size_t M = snap.elastons.size();
+  std::vector<std::int64_t> connectivity, offsets, bodyA, bodyB;
+  std::vector<std::uint8_t> types(M, 3);  // VTK_LINE
+  std::vector<double> normalForce, tangentialForce, energy, overlap;
+  connectivity.reserve(2 * M), offsets.reserve(M + 1), bodyA.reserve(M), bodyB.reserve(M);
+  normalForce.reserve(M), tangentialForce.reserve(M), energy.reserve(M), overlap.reserve(M);
+  offsets.push_back(0);
+  auto sphere = [&](std::int64_t id) {
+    if (id < 0 || id >= N)
+      throw PipelineError(prefix + "an elaston names sphere " + std::to_string(id) + " of " +
+                          std::to_string(N));
+    return id;
+  };
+  for (const Elaston& e : snap.elastons) {
+    const std::int64_t a = sphere(e.a);
+    std::int64_t b;
+    if (e.b >= 0) {
+      b = sphere(e.b);
+      ++contacts[static_cast<std::size_t>(b)];
+    } else {
+      b = static_cast<std::int64_t>(points.size());
+      points.push_back(snap.positions[static_cast<std::size_t>(a)] - e.branch);
+      radius.push_back(0.0);
+      pointId.push_back(e.b);
+      contacts.push_back(1);
+    }
+    ++contacts[static_cast<std::size_t>(a)];
+    connectivity.push_back(a);
+    connectivity.push_back(b);
+    offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+    bodyA.push_back(e.a);
+    bodyB.push_back(e.b);
+    normalForce.push_back(e.normalForce);
+    tangentialForce.push_back(e.tangentialForce);
+    energy.push_back(e.energy);
+    overlap.push_back(e.overlap);
+  }
+  writeHdf5Atomically(path, prefix, [&](H5::H5File& f) {
+    // VTKHDF 1.0, an UnstructuredGrid in one piece (docs/network_vtkhdf.md).
+    H5::Group v = f.createGroup("VTKHDF");
+    const std::int64_t version[2] = {1, 0};
+    putAttrArray(v, "Version", version, 2);
+    putFixedString(v, "Type", "UnstructuredGrid");
+    const std::int64_t nPoints = static_cast<std::int64_t>(points.size()),
+                       nCells = static_cast<std::int64_t>(M),
+                       nConn = static_cast<std::int64_t>(connectivity.size());
+    putData(v, "NumberOfPoints", &nPoints, 1);
+    putData(v, "NumberOfCells", &nCells, 1);
+    putData(v, "NumberOfConnectivityIds", &nConn, 1);
+    putVec3(v, "Points", points);
+    putVector(v, "Types", types);
+    putVector(v, "Offsets", offsets);
+    putVector(v, "Connectivity", connectivity);
+    H5::Group pd = v.createGroup("PointData");
+    putVector(pd, "radius", radius);
+    putVector(pd, "id", pointId);
+    putVector(pd, "contacts", contacts);
+    H5::Group cd = v.createGroup("CellData");
+    putVector(cd, "normal_force", normalForce);
+    putVector(cd, "tangential_force", tangentialForce);
+    putVector(cd, "energy", energy);
+    putVector(cd, "overlap", overlap);
+    putVector(cd, "body_a", bodyA);
+    putVector(cd, "body_b", bodyB);
+    // Outside /VTKHDF (ignored by VTK's reader): what the file is and where it came from.
+    H5::Group m = f.createGroup("elaston");
+    putString(m, "format", "elaston-network");
+    putScalar(m, "format_version", std::int32_t{1});
+    putString(m, "program_version", ELASTON_VERSION);
+    putString(m, "sample_id", meta.sampleId);
+    putScalar(m, "pressure", meta.pressure);
+    putScalar(m, "kn", meta.kn);
+    putScalar(m, "spheres", N);
+    putAttrArray(m, "box_lo", &snap.observables.box.lo.x, 3);
+    putAttrArray(m, "box_hi", &snap.observables.box.hi.x, 3);
+  });
 }
 
 LoadedState readStateFile(const std::string& path) {

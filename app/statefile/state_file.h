@@ -44,6 +44,20 @@ struct StateFileMeta {
 /// could not be read back (inconsistent array sizes, indices out of range) is refused before writing.
 void writeStateFile(const std::string& path, const State& state, const StateFileMeta& meta);
 
+/// Where a network file came from (the `/elaston` group's attributes).
+struct NetworkFileMeta {
+  std::string sampleId;  ///< e.g. "p03_s05"
+  double pressure = 0;   ///< the sample's target pressure
+  double kn = 0;         ///< the contact stiffness (the energies' E = F^2 / (2 Kn))
+};
+
+/// The spheres and the contact network of a snapshot as a VTKHDF 1.0 UnstructuredGrid
+/// (samples/<id>/network.vtkhdf): ParaView opens it as it is, h5py reads it as plain HDF5. Points are the
+/// spheres (row = sample id) and the wall contact points, cells one line per elaston in elastons.csv's
+/// order, with the forces and energies as cell data (docs/network_vtkhdf.md). Written atomically like a
+/// state file; throws PipelineError naming the path.
+void writeNetworkFile(const std::string& path, const Snapshot& snapshot, const NetworkFileMeta& meta);
+
 struct LoadedState {
   State state;
   StateFileMeta meta;

@@ -5,6 +5,8 @@
 #                         h5py is found: apt-get install python3-h5py python3-numpy)
 #   test_state_errors     bad files refused with a message naming the problem; failed writes leave the
 #                         old file as it was
+#   test_network_file     network.vtkhdf read back by VTK's own VTKHDF reader (ParaView's) as the spheres
+#                         and the contact network of the snapshot it was written from
 if(NOT TARGET elaston_statefile)
   return()
 endif()
@@ -24,3 +26,15 @@ endfunction()
 
 elaston_statefile_test(test_state_roundtrip)
 elaston_statefile_test(test_state_errors)
+
+# The network file is checked with the reader ParaView uses: VTK's vtkHDFReader (IO/HDF module).
+find_package(VTK COMPONENTS CommonCore CommonDataModel IOHDF QUIET)
+if(VTK_FOUND)
+  elaston_statefile_test(test_network_file)
+  target_link_libraries(test_network_file PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOHDF)
+  target_compile_definitions(test_network_file PRIVATE
+    ELASTON_NETWORK_DOC="${PROJECT_SOURCE_DIR}/docs/network_vtkhdf.md"
+    ELASTON_NETWORK_H5PY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/read_network_h5py.py")
+else()
+  message(WARNING "VTK's IOHDF module not found: test_network_file is not built")
+endif()

@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -62,6 +63,15 @@ inline SimulationConfig squeezeConfig(double mu) {
   cfg.material.mu = mu;
   cfg.integration.lanes = 2;
   return cfg;
+}
+
+/// A python3 that imports h5py: Debian's own first (python3-h5py installs there), then the one on PATH.
+inline std::string pythonWithH5py() {
+  for (const char* py : {"/usr/bin/python3", "python3"}) {
+    const std::string cmd = std::string(py) + " -c 'import h5py, numpy' >/dev/null 2>&1";
+    if (std::system(cmd.c_str()) == 0) return py;
+  }
+  return {};
 }
 
 inline std::vector<char> fileBytes(const std::string& path) {

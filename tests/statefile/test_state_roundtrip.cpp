@@ -268,20 +268,11 @@ TEST(StateFileGuard, EngineStructsHaveOnlyTheSerialisedFields) {
 // ---------------------------------------------------------------------------------------------------
 // h5py: the documented example, run as written in docs/state_h5.md on a file written here.
 
-/// A python3 that imports h5py: Debian's own first (python3-h5py installs there), then the one on PATH.
-std::string pythonWithH5py() {
-  for (const char* py : {"/usr/bin/python3", "python3"}) {
-    const std::string cmd = std::string(py) + " -c 'import h5py, numpy' >/dev/null 2>&1";
-    if (std::system(cmd.c_str()) == 0) return py;
-  }
-  return {};
-}
-
 // Proves: h5py reads a state file as docs/state_h5.md says: its example (run verbatim) gives positions
 // (N, 3) and radii (N,) in sample-id order, equal to the engine's to the bit; strings are str and
 // booleans numpy.bool_.
 TEST(StateFileH5py, DocumentedExampleReadsPositionsAndRadii) {
-  const std::string py = pythonWithH5py();
+  const std::string py = test::pythonWithH5py();
   if (py.empty()) GTEST_SKIP() << "no python3 with h5py (apt-get install python3-h5py python3-numpy)";
   test::ScratchDir dir;
   const std::string path = dir.path("state.h5");
