@@ -285,6 +285,8 @@ const std::vector<Field>& registry() {
     // outputs
     f.push_back(EL_BOOL("outputs.elastons", outputs.elastons, "write samples/<id>/elastons.csv"));
     f.push_back(EL_BOOL("outputs.state", outputs.state, "write samples/<id>/state.h5"));
+    f.push_back(EL_BOOL("outputs.network", outputs.network,
+                        "write samples/<id>/network.vtkhdf (spheres and contact network; ParaView opens it)"));
     f.push_back(EL_BOOL("outputs.figures", outputs.figures, "write figures/*.png and *.svg"));
     f.push_back(
         EL_BOOL("outputs.image3d", outputs.image3d, "write figures/force_network.png (needs a display)"));

@@ -28,6 +28,7 @@ struct SweepSpec {
 struct OutputSpec {
   bool elastons = true;         ///< samples/<id>/elastons.csv
   bool state = true;            ///< samples/<id>/state.h5
+  bool network = true;          ///< samples/<id>/network.vtkhdf (spheres and contacts for ParaView)
   bool figures = true;          ///< figures/*.png, *.svg (QtCharts, offscreen)
   bool image3d = true;          ///< figures/force_network.png when a display (or Xvfb) is there
   bool report = true;           ///< report.html

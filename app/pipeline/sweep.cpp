@@ -143,6 +143,14 @@ void writeSample(const Experiment& e, const std::string& dir, const SampleSessio
   makeDirectories(sdir);
   if (e.outputs.elastons)
     writeFileAtomic(sdir + "/elastons.csv", elastonsCsv(session.simulation().elastons()));
+  if (e.outputs.network) {
+    NetworkFileMeta meta;
+    meta.sampleId = r.task.id;
+    meta.pressure = r.task.pressure;
+    meta.kn = e.config.material.kn;
+    std::lock_guard<std::mutex> lock(hdf5Mutex());  // the HDF5 library is not thread-safe
+    writeNetworkFile(sdir + "/network.vtkhdf", *session.simulation().snapshot(), meta);
+  }
   if (e.outputs.state) {
     StateFileMeta meta;
     meta.programVersion = ELASTON_VERSION;

@@ -74,7 +74,7 @@ TEST(Cli, QuickPresetWritesEveryOutput) {
   for (auto& row : summary.rows) {
     EXPECT_EQ(row[static_cast<std::size_t>(summary.column("converged"))], "1");
     const std::string id = row[0];
-    for (const char* f : {"elastons.csv", "state.h5", "result.json"})
+    for (const char* f : {"elastons.csv", "state.h5", "network.vtkhdf", "result.json"})
       EXPECT_TRUE(fileExists(d / ("samples/" + id + "/" + f))) << id << "/" << f;
     const CsvTable el = parseCsv(readFile(d / ("samples/" + id + "/elastons.csv")), "elastons.csv");
     EXPECT_GT(el.rows.size(), 100u);
@@ -311,10 +311,13 @@ TEST(Cli, CorruptOrForeignStateFileIsRefused) {
 
 TEST(Cli, AnalyzeReadsContactsFromAnywhere) {
   TempDir d("analyze");
-  const Result q = run("run --preset quick --set outputs.figures=false --set outputs.image3d=false --out " +
-                       (d / "q") + " --quiet");
+  const Result q =
+      run("run --preset quick --set outputs.figures=false --set outputs.image3d=false "
+          "--set outputs.network=false --out " +
+          (d / "q") + " --quiet");
   ASSERT_EQ(q.status, 0) << q.output;
   const std::string contacts = d / "q/samples/p02_s00/elastons.csv";
+  EXPECT_FALSE(fileExists(d / "q/samples/p02_s00/network.vtkhdf")) << "outputs.network = false";
   Result r = run("analyze " + contacts + " --kn 1e4 --bootstrap 0 --out " + (d / "a"));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("wall contacts left out"), std::string::npos) << r.output;

@@ -286,7 +286,7 @@ TEST_F(Workbench, ChangingTheThinningRebuildsTheSampleWithTheExpectedSpheres) {
   EXPECT_NEAR(static_cast<double>(w->shownFrame()->status.spheres), 0.5 * 150, 25);  // L = 5: 150 sites
 }
 
-TEST_F(Workbench, ExportWritesReadablePngSvgAndCsv) {
+TEST_F(Workbench, ExportWritesReadablePngSvgCsvAndTheNetwork) {
   rebuildAt(5, 0.8);
   runToEquilibrium();
   const QString out = dir.filePath("export");
@@ -310,6 +310,13 @@ TEST_F(Workbench, ExportWritesReadablePngSvgAndCsv) {
   const auto el = pipeline::parseCsv(pipeline::readFile((out + "/elastons.csv").toStdString()), "elastons");
   EXPECT_EQ(el.rows.size(), w->shownFrame()->snapshot->elastons.size());
   EXPECT_GE(el.column("energy"), 0);
+  // The network for ParaView: a VTKHDF file (its content is checked with VTK's reader in
+  // tests/statefile/test_network_file); a folder that does not exist is named.
+  ASSERT_EQ(w->exportNetwork(out + "/network.vtkhdf"), QString());
+  const std::string net = pipeline::readFile((out + "/network.vtkhdf").toStdString());
+  EXPECT_EQ(net.rfind("\x89HDF\r\n\x1a\n", 0), 0u) << "not an HDF5 file";
+  EXPECT_NE(net.find("UnstructuredGrid"), std::string::npos);
+  EXPECT_TRUE(w->exportNetwork(dir.filePath("nope/network.vtkhdf")).contains("does not exist"));
   ASSERT_EQ(w->exportViewImage(out + "/view.png", 640, 480), QString());
   QImage view(out + "/view.png");
   ASSERT_FALSE(view.isNull());

@@ -439,6 +439,10 @@ void MainWindow::buildActions() {
   make(Action::ExportElastons, tr("&Elastons (CSV)..."), QKeySequence(),
        tr("Every contact of the sample as CSV (as samples/<id>/elastons.csv)"),
        [this] { exportElastonsDialog(); });
+  make(Action::ExportNetwork, tr("Contact &network for ParaView (VTKHDF)..."), QKeySequence(),
+       tr("The spheres and the contact network as a VTKHDF file that ParaView opens (as "
+          "samples/<id>/network.vtkhdf)"),
+       [this] { exportNetworkDialog(); });
   make(Action::ExportHistograms, tr("&Histograms (CSV)..."), QKeySequence(),
        tr("The energy and force histograms and fitted laws as CSV"), [this] { exportHistogramsDialog(); });
   make(Action::Quit, tr("&Quit"), QKeySequence::Quit, tr("Quit the workbench"), [this] { close(); });
@@ -485,6 +489,7 @@ void MainWindow::buildMenus() {
   exp->addAction(action(Action::ExportCharts));
   exp->addAction(action(Action::ExportView));
   exp->addAction(action(Action::ExportElastons));
+  exp->addAction(action(Action::ExportNetwork));
   exp->addAction(action(Action::ExportHistograms));
   file->addSeparator();
   file->addAction(action(Action::Quit));
@@ -1002,6 +1007,20 @@ QString MainWindow::exportElastonsCsv(const QString& path) {
   }
 }
 
+QString MainWindow::exportNetwork(const QString& path) {
+  if (!frame_ || !frame_->snapshot) return tr("no sample to export yet");
+  try {
+    pipeline::NetworkFileMeta meta;
+    meta.sampleId = setup_.task.id;
+    meta.pressure = frame_->status.pressure;
+    meta.kn = frame_->status.kn;
+    pipeline::writeNetworkFile(path.toStdString(), *frame_->snapshot, meta);
+    return {};
+  } catch (const std::exception& ex) {
+    return QString::fromUtf8(ex.what());
+  }
+}
+
 QString MainWindow::exportHistogramsCsv(const QString& dir) {
   try {
     pipeline::makeDirectories(dir.toStdString());
@@ -1097,6 +1116,20 @@ void MainWindow::exportElastonsDialog() {
   const QString err = exportElastonsCsv(path);
   if (!err.isEmpty())
     QMessageBox::warning(this, tr("Export elastons"), err);
+  else
+    statusBar()->showMessage(tr("Wrote %1").arg(path), 5000);
+}
+
+void MainWindow::exportNetworkDialog() {
+  QString path =
+      QFileDialog::getSaveFileName(this, tr("Export the contact network"),
+                                   lastDir("exports") + "/network.vtkhdf", tr("VTKHDF (*.vtkhdf *.hdf)"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += ".vtkhdf";
+  setLastDir("exports", path);
+  const QString err = exportNetwork(path);
+  if (!err.isEmpty())
+    QMessageBox::warning(this, tr("Export the contact network"), err);
   else
     statusBar()->showMessage(tr("Wrote %1").arg(path), 5000);
 }

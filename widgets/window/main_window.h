@@ -63,6 +63,7 @@ class MainWindow : public QMainWindow {
     ExportCharts,
     ExportView,
     ExportElastons,
+    ExportNetwork,
     ExportHistograms,
     Quit,
     Run,
@@ -103,6 +104,8 @@ class MainWindow : public QMainWindow {
   QString exportCharts(const QString& dir, int width = 1000, int height = 720);
   QString exportViewImage(const QString& path, int width, int height);
   QString exportElastonsCsv(const QString& path);
+  /// The spheres and the contact network as network.vtkhdf (ParaView, h5py; docs/network_vtkhdf.md).
+  QString exportNetwork(const QString& path);
   /// energy_histogram.csv and force_histogram.csv (series, x, y, y_error as the pipeline writes them).
   QString exportHistogramsCsv(const QString& dir);
 
@@ -154,6 +157,7 @@ class MainWindow : public QMainWindow {
   void exportChartsDialog();
   void exportViewDialog();
   void exportElastonsDialog();
+  void exportNetworkDialog();
   void exportHistogramsDialog();
   void sweepDialog();
   QString lastDir(const QString& key) const;
@@ -211,7 +215,7 @@ class MainWindow : public QMainWindow {
   QProgressBar* statusProgress_ = nullptr;
 
   QMenu* recentMenu_ = nullptr;
-  QAction* actions_[15] = {};
+  QAction* actions_[static_cast<int>(Action::ResetCamera) + 1] = {};  // ResetCamera: the last Action
 };
 
 }  // namespace elaston::window
