@@ -518,7 +518,8 @@ TEST_F(Workbench, OutOfRangeValuesAreRefusedAtTheControl) {
   c->pressureBox()->setFocus();
   QApplication::processEvents();
   EXPECT_EQ(c->seedBox()->value(), seed);
-  EXPECT_TRUE(message->text().contains("Seed = 0")) << message->text().toStdString();
+  EXPECT_TRUE(message->text().contains("Seed = 0; accepted: 1 to 2147483647. Kept " + QString::number(seed)))
+      << message->text().toStdString();
   // A Kn the engine refuses through the worker (live): reported, the sample goes on.
   QSignalSpy err(w->controller(), &SessionController::error);
   w->controller()->setKn(-1);

@@ -104,18 +104,19 @@ LogSpinBox* logBox(QWidget* parent, double lo, double hi, double factor) {
 
 namespace {
 struct BoxRange {
-  double lo = 0, hi = 0, value = 0;
+  QString lo, hi, value;  // as the message writes them: integers in full ("2147483647"), others as %g
   QString prefix, suffix;
 };
-BoxRange rangeOf(const QAbstractSpinBox* box) {
-  if (auto* d = qobject_cast<const QDoubleSpinBox*>(box))
-    return {d->minimum(), d->maximum(), d->value(), d->prefix(), d->suffix()};
-  if (auto* i = qobject_cast<const QSpinBox*>(box))
-    return {double(i->minimum()), double(i->maximum()), double(i->value()), i->prefix(), i->suffix()};
-  return {};
-}
 QString number(double v) {
   return QString::number(v, 'g', 6);
+}
+BoxRange rangeOf(const QAbstractSpinBox* box) {
+  if (auto* d = qobject_cast<const QDoubleSpinBox*>(box))
+    return {number(d->minimum()), number(d->maximum()), number(d->value()), d->prefix(), d->suffix()};
+  if (auto* i = qobject_cast<const QSpinBox*>(box))
+    return {QString::number(i->minimum()), QString::number(i->maximum()), QString::number(i->value()),
+            i->prefix(), i->suffix()};
+  return {};
 }
 }  // namespace
 
@@ -129,8 +130,7 @@ void TypedValueGuard::watch(QAbstractSpinBox* box, const QString& name) {
   if (auto* edit = box->findChild<QLineEdit*>()) {
     connect(edit, &QLineEdit::inputRejected, this, [this, box] {
       const BoxRange r = rangeOf(box);
-      report_(tr("%1 accepts %2 to %3: that key was refused.")
-                  .arg(names_.value(box), number(r.lo), number(r.hi)));
+      report_(tr("%1 accepts %2 to %3: that key was refused.").arg(names_.value(box), r.lo, r.hi));
     });
   }
 }
@@ -148,8 +148,7 @@ bool TypedValueGuard::reportTyped(QAbstractSpinBox* box) {
   shown = shown.trimmed();
   const QString name = names_.value(box);
   const QString what = shown.isEmpty() ? tr("an empty %1").arg(name) : tr("%1 = %2").arg(name, shown);
-  report_(
-      tr("Refused: %1; accepted: %2 to %3. Kept %4.").arg(what, number(r.lo), number(r.hi), number(r.value)));
+  report_(tr("Refused: %1; accepted: %2 to %3. Kept %4.").arg(what, r.lo, r.hi, r.value));
   return true;
 }
 
