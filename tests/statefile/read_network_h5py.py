@@ -10,6 +10,7 @@ exit 0 when everything matches, 1 (with a message) otherwise.
 import sys
 
 import numpy as np
+from doc_block import run_first_python_block
 
 
 def fail(msg):
@@ -21,13 +22,7 @@ def main():
     path, doc = sys.argv[1], sys.argv[2]
     n, m, walls = int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
     energy_sum = float(sys.argv[6])
-    with open(doc, encoding="utf-8") as f:
-        text = f.read()
-    if "```python\n" not in text:
-        fail(doc + " has no ```python block")
-    block = text.split("```python\n", 1)[1].split("```", 1)[0]
-    ns = {"path": path}
-    exec(compile(block, doc, "exec"), ns)
+    ns = run_first_python_block(doc, path, fail)
     points, lines, energy, force = ns["points"], ns["lines"], ns["energy"], ns["force"]
     if ns["n"] != n:
         fail("spheres: %d, expected %d" % (ns["n"], n))

@@ -11,6 +11,7 @@ import sys
 
 import h5py
 import numpy as np
+from doc_block import run_first_python_block
 
 
 def fail(msg):
@@ -24,13 +25,7 @@ def main():
     first = [float(v) for v in sys.argv[4:8]]
     last = [float(v) for v in sys.argv[8:12]]
 
-    with open(doc, encoding="utf-8") as f:
-        text = f.read()
-    if "```python\n" not in text:
-        fail(doc + " has no ```python block")
-    block = text.split("```python\n", 1)[1].split("```", 1)[0]
-    ns = {"path": path}
-    exec(compile(block, doc, "exec"), ns)
+    ns = run_first_python_block(doc, path, fail)
 
     positions, radii = ns["positions"], ns["radii"]
     if positions.shape != (n, 3) or positions.dtype != np.float64:
