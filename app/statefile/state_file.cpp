@@ -138,15 +138,15 @@ struct Hdf<std::uint64_t> {
   static constexpr const char* name = "uint64";
 };
 
-/// Variable-length UTF-8 string: h5py reads such an attribute as a Python str.
 template <>
-struct Hdf<std::uint8_t> {
+struct Hdf<std::uint8_t> {  // the VTK cell types of the network file
   static const H5::PredType& file() { return H5::PredType::STD_U8LE; }
   static const H5::PredType& mem() { return H5::PredType::NATIVE_UINT8; }
   static constexpr H5T_class_t cls = H5T_INTEGER;
   static constexpr bool isSigned = false;
 };
 
+/// Variable-length UTF-8 string: h5py reads such an attribute as a Python str.
 H5::StrType utf8Type() {
   H5::StrType t(H5::PredType::C_S1, H5T_VARIABLE);
   t.setCset(H5T_CSET_UTF8);
