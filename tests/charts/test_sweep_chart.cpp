@@ -56,6 +56,13 @@ TEST(SweepChart, PanelsGoOneAboveTheOtherWhenTheWidgetIsTall) {
               e2 = w.chartView(Panel::EnergyVsInverseBeta)->geometry();
   EXPECT_LT(b2.bottom(), e2.top());
   EXPECT_GT(e2.width(), 500);
+  // Wider than tall but too narrow for two panels (a small window): they stack too, and the widget asks
+  // for one panel's width only (it asked for two, which made the window at least 1253 px wide).
+  w.resize(500, 300);
+  QApplication::processEvents();
+  EXPECT_FALSE(w.sideBySide());
+  EXPECT_LE(w.minimumSizeHint().width(), 300);
+  EXPECT_GE(w.chartView(Panel::BetaVsWork)->width(), 280);
 }
 
 TEST(SweepChart, AppendsPointsAsSamplesFinish) {

@@ -187,6 +187,23 @@ TEST_F(Workbench, StartsWithThePaperPresetsFirstSampleReadyToRun) {
   EXPECT_EQ(w->action(MainWindow::Action::Quit)->shortcut(), QKeySequence(QKeySequence::Quit));
 }
 
+// A laptop screen: 1280 px at 125% scaling is 1024 logical pixels. The window used to need 1253 (a group
+// box's long title and the sweep panels side by side set its minimum); now it fits, and every tab's
+// content fits across the tab.
+TEST_F(Workbench, FitsALaptopScreen) {
+  EXPECT_LE(w->minimumSizeHint().width(), 1024);
+  w->resize(1024, 680);
+  QApplication::processEvents();
+  EXPECT_EQ(w->width(), 1024);
+  for (int t = 0; t < w->tabs()->count(); ++t) {
+    w->tabs()->setCurrentIndex(t);
+    QApplication::processEvents();
+    QWidget* page = w->tabs()->currentWidget();
+    EXPECT_LE(page->minimumSizeHint().width(), page->width()) << "tab " << t;
+  }
+  w->tabs()->setCurrentIndex(0);
+}
+
 TEST_F(Workbench, RunsASmallSampleToEquilibriumAndTheChartsHoldFiniteFits) {
   rebuildAt(5, 0.8);
   runToEquilibrium();

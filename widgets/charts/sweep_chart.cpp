@@ -44,12 +44,14 @@ pipeline::FigureSpec panelSpec(const std::string& title, const std::string& xLab
   return spec;
 }
 
+constexpr int kPanelMinWidth = 280, kPanelMinHeight = 220;
+
 QChartView* makeView(FigureChart* chart, QWidget* parent) {
   auto* v = new QChartView(chart, parent);
   v->setRenderHint(QPainter::Antialiasing, true);
   v->setFrameShape(QFrame::NoFrame);
   v->setBackgroundBrush(Qt::white);
-  v->setMinimumSize(280, 220);
+  v->setMinimumSize(kPanelMinWidth, kPanelMinHeight);
   return v;
 }
 
@@ -66,6 +68,9 @@ SweepChart::SweepChart(QWidget* parent) : QWidget(parent) {
   betaView_ = makeView(betaChart_, this);
   energyView_ = makeView(energyChart_, this);
   auto* layout = layout_ = new QBoxLayout(QBoxLayout::LeftToRight, this);
+  // The widget's minimum is one panel's (minimumSizeHint), not the side-by-side layout's: resizeEvent
+  // stacks the panels when two do not fit across, so a narrow window keeps its sweep tab.
+  layout->setSizeConstraint(QLayout::SetNoConstraint);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(4);
   layout->addWidget(betaView_, 1);
@@ -79,7 +84,12 @@ void SweepChart::resizeEvent(QResizeEvent* event) {
   // Side by side when there is room, else one above the other: a panel narrower than it is tall squeezes
   // its legend over the points.
   const QSize s = event->size();
-  layout_->setDirection(s.width() >= s.height() ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
+  const bool across = s.width() >= s.height() && s.width() >= 2 * kPanelMinWidth + layout_->spacing();
+  layout_->setDirection(across ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
+}
+
+QSize SweepChart::minimumSizeHint() const {
+  return {kPanelMinWidth, kPanelMinHeight};
 }
 
 bool SweepChart::sideBySide() const {

@@ -65,8 +65,10 @@ class SweepChart : public QWidget {
   void exportFigure(Panel panel, const std::string& pngPath, const std::string& svgPath, int width = 800,
                     int height = 600) const;
 
-  /// True when the panels are side by side (the widget is at least as wide as tall).
+  /// True when the panels are side by side (the widget is at least as wide as tall, and two fit across).
   bool sideBySide() const;
+  /// One panel's: the panels stack when two do not fit across.
+  QSize minimumSizeHint() const override;
 
  signals:
   void lineChanged();

@@ -272,7 +272,7 @@ QWidget* MainWindow::buildViewPanel() {
   layout->addLayout(bar3);
 
   view_ = new view3d::ForceNetworkView(panel);
-  view_->setMinimumSize(360, 300);
+  view_->setMinimumSize(300, 300);
   view_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
   layout->addWidget(view_, 1);
   viewTimer_ = new QTimer(this);
@@ -360,8 +360,12 @@ QWidget* MainWindow::buildChartsPanel() {
 
   auto* fits = new QWidget;
   auto* fl = new QVBoxLayout(fits);
-  auto* eg =
-      new QGroupBox(tr("Energy laws: unbinned maximum likelihood on E (R² of the letter's histogram fit)"));
+  // Short titles: a group box is at least as wide as its title, and the window's minimum width is the sum
+  // of its panels' (the R² column's header tooltip says where R² comes from).
+  auto* eg = new QGroupBox(tr("Energy laws: maximum likelihood on E"));
+  eg->setToolTip(
+      tr("Unbinned maximum likelihood on the elaston energies; R² is that of the letter's "
+         "least-squares fit to the histogram."));
   auto* el = new QVBoxLayout(eg);
   energyTable_ = new charts::FitTable;
   // Parameters in full (with errors and bound remarks), wrapped so that every column stays in view; the
