@@ -49,6 +49,9 @@ TEST(ChartStyle, TicksAndLabelFormats) {
   EXPECT_EQ(linearLabelFormat(0.0, 500.0, 100.0), "%.0f");
   EXPECT_EQ(linearLabelFormat(0.0, 0.05, 0.01), "%.2f");
   EXPECT_EQ(linearLabelFormat(0.0, 5e-6, 1e-6), "%.0e");
+  // An energy axis at p = 1, Kn = 1e4 (E up to ~8e-4): plain decimals, not 0e+00, 2e-04, ...
+  EXPECT_EQ(linearLabelFormat(0.0, 8e-4, 2e-4), "%.4f");
+  EXPECT_EQ(linearLabelFormat(0.0, 5e-5, 1e-5), "%.0e");
   EXPECT_EQ(linearLabelFormat(0.0, 2.5e6, 5e5), "%.1e");
   EXPECT_EQ(logLabelFormat(1e-3, 1e2), "%g");
   EXPECT_EQ(logLabelFormat(1e-4, 1e5), "%g");

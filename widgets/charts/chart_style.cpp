@@ -137,7 +137,9 @@ double niceStep(double span, int target) {
 QString linearLabelFormat(double lo, double hi, double step) {
   const double maxAbs = std::max(std::abs(lo), std::abs(hi));
   if (!(step > 0.0) || !std::isfinite(maxAbs)) return QStringLiteral("%g");
-  if (maxAbs >= 1e6 || (maxAbs > 0.0 && maxAbs < 1e-3)) {
+  // Plain decimals down to 1e-4 ("0.0002" reads better than "2e-04", and "0e+00" for the origin worse);
+  // exponents below that and from 1e6.
+  if (maxAbs >= 1e6 || (maxAbs > 0.0 && maxAbs < 1e-4)) {
     const int digits =
         std::max(0, static_cast<int>(std::floor(std::log10(maxAbs)) - std::floor(std::log10(step) + 1e-9)));
     return QStringLiteral("%.%1e").arg(std::min(digits, 6));
