@@ -288,6 +288,40 @@ TEST_F(Workbench, ChangingThePressureLiveChangesTheFittedBeta) {
   EXPECT_NEAR(exponent, 2.0, 0.15) << "beta " << b1 << " at p = " << p1 << ", " << b2 << " at " << 10 * p1;
 }
 
+// True triaxial from the panel: sigma_z / p raised to 2 on the resting sample. The walls take the new
+// loads and the sample relaxes to them: at equilibrium every wall stress is within the stopping rule's
+// 1% of p * ratio, and the Love-Weber stress of the contacts carries the same anisotropy (to 5%: the
+// contact sum and the walls' forces over their areas are two measures of one stress).
+TEST_F(Workbench, ATrueTriaxialLoadSetInThePanelIsCarriedByTheWallsAndTheContacts) {
+  rebuildAt(5, 0.8);
+  runToEquilibrium();
+  const auto gen = w->shownFrame()->status.generation;
+  const auto step1 = w->shownFrame()->status.step;
+  const double p = w->shownFrame()->status.pressure;
+  w->controlPanel()->stressRatioBox(2)->setValue(2.0);
+  EXPECT_EQ(w->currentSetup().experiment.stressRatio[2], 2.0);
+  ASSERT_TRUE(waitFrame(
+      [&](const LiveFrame& f) {
+        return f.status.step > step1 && !f.status.running && f.status.status == RunStatus::Converged;
+      },
+      180000))
+      << "not relaxed to the triaxial load; last step " << w->shownFrame()->status.step;
+  const auto& o = w->shownFrame()->snapshot->observables;
+  EXPECT_EQ(w->shownFrame()->status.generation, gen) << "the sample was rebuilt";
+  const double want[3] = {p, p, 2 * p};
+  for (int wall = 0; wall < 6; ++wall)
+    EXPECT_NEAR(o.wallStress[static_cast<std::size_t>(wall)], want[wall / 2], 0.01 * want[wall / 2]) << wall;
+  for (int a = 0; a < 3; ++a)
+    EXPECT_NEAR(o.stress[static_cast<std::size_t>(a)][static_cast<std::size_t>(a)], want[a], 0.05 * want[a])
+        << "sigma_" << a << a;
+  // A ratio the experiment refuses (all zero) is refused in the panel and named.
+  for (int a = 0; a < 3; ++a) w->controlPanel()->stressRatioBox(a)->setValue(0.0);
+  const auto* message = w->controlPanel()->findChild<QLabel*>(QStringLiteral("panelMessage"));
+  ASSERT_NE(message, nullptr);
+  EXPECT_TRUE(message->text().contains("stressRatio")) << message->text().toStdString();
+  EXPECT_GT(w->currentSetup().experiment.stressRatio[2], 0.0);
+}
+
 TEST_F(Workbench, ChangingTheThinningRebuildsTheSampleWithTheExpectedSpheres) {
   rebuildAt(5, 0.8);
   const auto n08 = w->shownFrame()->status.spheres;
@@ -343,6 +377,7 @@ TEST_F(Workbench, ExportWritesReadablePngSvgCsvAndTheNetwork) {
 
 TEST_F(Workbench, SaveThenOpenRestoresTheSameSample) {
   rebuildAt(5, 0.8);
+  w->controlPanel()->stressRatioBox(2)->setValue(1.5);  // a true triaxial sample: the file keeps the load
   w->controlPanel()->stepSizeBox()->setValue(300);
   w->action(MainWindow::Action::Step)->trigger();
   ASSERT_TRUE(waitFrame([](const LiveFrame& f) { return f.status.step >= 300 && !f.status.running; }, 60000));
@@ -364,6 +399,9 @@ TEST_F(Workbench, SaveThenOpenRestoresTheSameSample) {
   EXPECT_EQ(w->shownFrame()->status.spheres, saved.status.spheres);
   EXPECT_EQ(w->controlPanel()->sizeBox()->value(), 5.0);
   EXPECT_EQ(w->controlPanel()->keepBox()->value(), 0.8);
+  EXPECT_EQ(w->controlPanel()->stressRatioBox(2)->value(), 1.5);
+  EXPECT_EQ(w->currentSetup().experiment.stressRatio[2], 1.5);
+  EXPECT_EQ(w->shownFrame()->status.pressure, saved.status.pressure);
   // And it continues: the opened sample relaxes.
   runToEquilibrium();
   // A file that is not a state is refused with a message naming it.

@@ -184,6 +184,36 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
                               "energy is booked.")));
   liveForm->addRow(tr("Stiffness Kn"), kn_);
 
+  // True triaxial: sigma_i = p * ratio_i (the letter's test is hydrostatic, 1 : 1 : 1).
+  auto* ratioRow = new QWidget(live);
+  auto* rl = new QHBoxLayout(ratioRow);
+  rl->setContentsMargins(0, 0, 0, 0);
+  rl->setSpacing(2);
+  // One row across both columns of the form: label and three fields beside each other would widen the
+  // panel (and the window's minimum) by ~40 px.
+  rl->addWidget(new QLabel(tr("σ / p  x : y : z"), ratioRow));
+  rl->addSpacing(6);
+  const char* axes[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    auto* b = ratio_[a] = new QDoubleSpinBox(ratioRow);
+    b->setRange(0.0, 10.0);
+    b->setDecimals(2);
+    // The three share the field column of the rows above: their own size hints would widen the panel.
+    b->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    b->setMinimumWidth(44);
+    b->setSingleStep(0.1);
+    b->setValue(1.0);
+    b->setKeyboardTracking(false);
+    b->setButtonSymbols(QAbstractSpinBox::NoButtons);
+    b->setToolTip(rangeTip(tr("Principal stress along %1 over p").arg(QLatin1String(axes[a])), 0, 10,
+                           tr("The walls normal to %1 are loaded by p times this; 1 : 1 : 1 is hydrostatic, "
+                              "at least one must be > 0.")
+                               .arg(QLatin1String(axes[a]))));
+    if (a > 0) rl->addWidget(new QLabel(QStringLiteral(":"), ratioRow));
+    rl->addWidget(b, 1);
+  }
+  liveForm->addRow(ratioRow);
+
   tolUnbalanced_ = logBox(live, 1e-8, 0.5, std::sqrt(10.0));
   tolUnbalanced_->setToolTip(rangeTip(tr("Tolerance on the unbalanced force ratio"), 1e-8, 0.5,
                                       tr("mean |net force| / mean |contact force| at equilibrium.")));
@@ -281,7 +311,7 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
   rebuildTimer_->setInterval(300);
   connect(rebuildTimer_, &QTimer::timeout, this, &ControlPanel::rebuildRequested);
 
-  for (QDoubleSpinBox* b : {pressure_, kn_, tolUnbalanced_, tolKinetic_})
+  for (QDoubleSpinBox* b : {pressure_, kn_, tolUnbalanced_, tolKinetic_, ratio_[0], ratio_[1], ratio_[2]})
     connect(b, &QDoubleSpinBox::valueChanged, this, [this, b] { liveEdited(b); });
   for (QDoubleSpinBox* b : {size_, keep_, mu_})
     connect(b, &QDoubleSpinBox::valueChanged, this, [this, b] { sampleEdited(b); });
@@ -297,6 +327,9 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
   typed->watch(kn_, tr("Stiffness Kn"));
   typed->watch(tolUnbalanced_, tr("Unbalanced force tol."));
   typed->watch(tolKinetic_, tr("Energy ratio tol."));
+  typed->watch(ratio_[0], tr("σx / p"));
+  typed->watch(ratio_[1], tr("σy / p"));
+  typed->watch(ratio_[2], tr("σz / p"));
   typed->watch(size_, tr("Lattice size L"));
   typed->watch(keep_, tr("Kept fraction"));
   typed->watch(seed_, tr("Seed"));
@@ -314,6 +347,7 @@ void ControlPanel::setSetup(const SessionSetup& setup) {
   kn_->setValue(e.config.material.kn);
   tolUnbalanced_->setValue(e.config.tolerances.unbalancedForce);
   tolKinetic_->setValue(e.config.tolerances.kineticRatio);
+  for (int a = 0; a < 3; ++a) ratio_[a]->setValue(e.stressRatio[static_cast<std::size_t>(a)]);
   size_->setValue(e.sample.lx);
   keep_->setValue(e.sample.keep);
   seed_->setValue(static_cast<int>(std::min<std::uint64_t>(e.sweep.seed, std::numeric_limits<int>::max())));
@@ -332,6 +366,7 @@ SessionSetup ControlPanel::setup() const {
   e.config.material.kn = kn_->value();
   e.config.tolerances.unbalancedForce = tolUnbalanced_->value();
   e.config.tolerances.kineticRatio = tolKinetic_->value();
+  for (int a = 0; a < 3; ++a) e.stressRatio[static_cast<std::size_t>(a)] = ratio_[a]->value();
   if (size_->value() != shown_.experiment.sample.lx) e.sample.lx = e.sample.ly = e.sample.lz = size_->value();
   e.sample.keep = keep_->value();
   e.sweep.seed = static_cast<std::uint64_t>(seed_->value());
@@ -383,8 +418,10 @@ void ControlPanel::liveEdited(QWidget* source) {
   if (updating_) return;
   const double p0 = shown_.task.pressure, kn0 = shown_.experiment.config.material.kn;
   const Tolerances t0 = shown_.experiment.config.tolerances;
+  const std::array<double, 3> r0 = shown_.experiment.stressRatio;
   if (!accept(source)) return;
   if (shown_.task.pressure != p0) emit pressureChanged(shown_.task.pressure);
+  if (shown_.experiment.stressRatio != r0) emit stressRatioChanged(shown_.experiment.stressRatio);
   if (shown_.experiment.config.material.kn != kn0) emit knChanged(shown_.experiment.config.material.kn);
   const Tolerances& t = shown_.experiment.config.tolerances;
   if (t.unbalancedForce != t0.unbalancedForce || t.kineticRatio != t0.kineticRatio) emit tolerancesChanged(t);

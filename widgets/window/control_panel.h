@@ -10,6 +10,7 @@
 #include <QDoubleSpinBox>
 #include <QHash>
 #include <QWidget>
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -84,6 +85,8 @@ class ControlPanel : public QWidget {
   QDoubleSpinBox* knBox() const { return kn_; }
   QDoubleSpinBox* unbalancedToleranceBox() const { return tolUnbalanced_; }
   QDoubleSpinBox* kineticToleranceBox() const { return tolKinetic_; }
+  /// The principal stresses over p along x, y, z (1, 1, 1: hydrostatic).
+  QDoubleSpinBox* stressRatioBox(int axis) const { return ratio_[axis]; }
   QDoubleSpinBox* sizeBox() const { return size_; }
   QDoubleSpinBox* keepBox() const { return keep_; }
   QSpinBox* seedBox() const { return seed_; }
@@ -96,6 +99,7 @@ class ControlPanel : public QWidget {
   /// A live parameter was changed to a value the experiment accepts.
   void pressureChanged(double pressure);
   void knChanged(double kn);
+  void stressRatioChanged(const std::array<double, 3>& ratio);
   void tolerancesChanged(const elaston::Tolerances& tolerances);
   /// A sample parameter changed (coalesced over 300 ms of edits): rebuild with setup().
   void rebuildRequested();
@@ -109,6 +113,7 @@ class ControlPanel : public QWidget {
   SessionSetup shown_;
   bool updating_ = false;
   QDoubleSpinBox *pressure_, *kn_, *tolUnbalanced_, *tolKinetic_, *size_, *keep_, *mu_;
+  std::array<QDoubleSpinBox*, 3> ratio_{};
   QSpinBox *seed_, *stepSize_;
   QComboBox* method_;
   QCheckBox* friction_;

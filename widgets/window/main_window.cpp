@@ -169,6 +169,10 @@ MainWindow::MainWindow(const WorkbenchOptions& options, QWidget* parent)
     setup_.task.pressure = p;
     controller_->setPressure(p);
   });
+  connect(controls_, &ControlPanel::stressRatioChanged, this, [this](const std::array<double, 3>& r) {
+    setup_.experiment.stressRatio = r;
+    controller_->setStressRatio(r);
+  });
   connect(controls_, &ControlPanel::knChanged, this, [this](double kn) {
     setup_.experiment.config.material.kn = kn;
     controller_->setKn(kn);

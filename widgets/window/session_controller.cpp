@@ -109,6 +109,15 @@ void SessionWorker::apply(Command& c) {
       resumeAfterChange();
       if (wantRun_ && status_ == RunStatus::Running) running_ = true;
       publish();
+    } else if (auto* sr = std::get_if<cmd::SetStressRatio>(&c)) {
+      if (!session_) return;
+      std::array<double, 3> sigma{};
+      for (std::size_t i = 0; i < 3; ++i) sigma[i] = setup_.task.pressure * sr->ratio[i];
+      session_->simulation().setTargetStress(sigma);
+      setup_.experiment.stressRatio = sr->ratio;
+      resumeAfterChange();
+      if (wantRun_ && status_ == RunStatus::Running) running_ = true;
+      publish();
     } else if (auto* k = std::get_if<cmd::SetKn>(&c)) {
       if (!session_) return;
       session_->simulation().setKn(k->kn);
@@ -418,6 +427,9 @@ void SessionController::setPressure(double pressure) {
 }
 void SessionController::setKn(double kn) {
   post(detail::cmd::SetKn{kn});
+}
+void SessionController::setStressRatio(const std::array<double, 3>& ratio) {
+  post(detail::cmd::SetStressRatio{ratio});
 }
 void SessionController::setTolerances(const Tolerances& tolerances) {
   post(detail::cmd::SetTolerances{tolerances});

@@ -54,6 +54,8 @@ class SessionController : public QObject {
   /// Live changes: the target pressure (principal stresses = p * experiment.stressRatio) and Kn.
   void setPressure(double pressure);
   void setKn(double kn);
+  /// True triaxial: the principal stresses become pressure * ratio (x, y, z) at once.
+  void setStressRatio(const std::array<double, 3>& ratio);
   /// The stopping rule used from now on (unbalanced force, kinetic ratio, wall stress).
   void setTolerances(const Tolerances& tolerances);
   /// Asks the worker for a copy of the state; stateReady() delivers it.

@@ -1,6 +1,8 @@
 // Internal to SessionController (session_controller.h): the two worker objects and their mailboxes.
 #pragma once
 
+#include <array>
+
 #include <QObject>
 #include <atomic>
 #include <chrono>
@@ -35,6 +37,9 @@ struct SetPressure {
 struct SetKn {
   double kn = 0;
 };
+struct SetStressRatio {
+  std::array<double, 3> ratio{1.0, 1.0, 1.0};
+};
 struct SetTolerances {
   Tolerances tolerances;
 };
@@ -42,7 +47,7 @@ struct RequestState {};
 }  // namespace cmd
 
 using Command = std::variant<cmd::Rebuild, cmd::Adopt, cmd::Run, cmd::Pause, cmd::Step, cmd::SetPressure,
-                             cmd::SetKn, cmd::SetTolerances, cmd::RequestState>;
+                             cmd::SetKn, cmd::SetStressRatio, cmd::SetTolerances, cmd::RequestState>;
 
 /// The latest value of something, handed from one thread to another. put() returns true when the
 /// receiver must be notified (nothing was pending).
