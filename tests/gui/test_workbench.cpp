@@ -314,6 +314,12 @@ TEST_F(Workbench, ATrueTriaxialLoadSetInThePanelIsCarriedByTheWallsAndTheContact
   for (int a = 0; a < 3; ++a)
     EXPECT_NEAR(o.stress[static_cast<std::size_t>(a)][static_cast<std::size_t>(a)], want[a], 0.05 * want[a])
         << "sigma_" << a << a;
+  // A ratio the boxes can only show rounded (from a file) is kept as it is when something else changes.
+  SessionSetup fine = w->controlPanel()->setup();
+  fine.experiment.stressRatio = {1.0, 1.0, 1.23456};
+  w->controlPanel()->setSetup(fine);
+  w->controlPanel()->knBox()->setValue(2e4);
+  EXPECT_EQ(w->controlPanel()->setup().experiment.stressRatio[2], 1.23456);
   // A ratio the experiment refuses (all zero) is refused in the panel and named.
   for (int a = 0; a < 3; ++a) w->controlPanel()->stressRatioBox(a)->setValue(0.0);
   const auto* message = w->controlPanel()->findChild<QLabel*>(QStringLiteral("panelMessage"));

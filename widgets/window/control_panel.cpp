@@ -196,16 +196,17 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
   const char* axes[3] = {"x", "y", "z"};
   for (int a = 0; a < 3; ++a) {
     auto* b = ratio_[a] = new QDoubleSpinBox(ratioRow);
-    b->setRange(0.0, 10.0);
+    // Up to 1000: a saved experiment's ratio must show as it is (a clamped box would change it on the
+    // next edit). The boxes share the row's width: their own size hints would widen the panel.
+    b->setRange(0.0, 1000.0);
     b->setDecimals(2);
-    // The three share the field column of the rows above: their own size hints would widen the panel.
     b->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
     b->setMinimumWidth(44);
     b->setSingleStep(0.1);
     b->setValue(1.0);
     b->setKeyboardTracking(false);
     b->setButtonSymbols(QAbstractSpinBox::NoButtons);
-    b->setToolTip(rangeTip(tr("Principal stress along %1 over p").arg(QLatin1String(axes[a])), 0, 10,
+    b->setToolTip(rangeTip(tr("Principal stress along %1 over p").arg(QLatin1String(axes[a])), 0, 1000,
                            tr("The walls normal to %1 are loaded by p times this; 1 : 1 : 1 is hydrostatic, "
                               "at least one must be > 0.")
                                .arg(QLatin1String(axes[a]))));
@@ -347,7 +348,10 @@ void ControlPanel::setSetup(const SessionSetup& setup) {
   kn_->setValue(e.config.material.kn);
   tolUnbalanced_->setValue(e.config.tolerances.unbalancedForce);
   tolKinetic_->setValue(e.config.tolerances.kineticRatio);
-  for (int a = 0; a < 3; ++a) ratio_[a]->setValue(e.stressRatio[static_cast<std::size_t>(a)]);
+  for (int a = 0; a < 3; ++a) {
+    ratio_[a]->setValue(e.stressRatio[static_cast<std::size_t>(a)]);
+    ratioInBox_[static_cast<std::size_t>(a)] = ratio_[a]->value();  // rounded to the box's decimals
+  }
   size_->setValue(e.sample.lx);
   keep_->setValue(e.sample.keep);
   seed_->setValue(static_cast<int>(std::min<std::uint64_t>(e.sweep.seed, std::numeric_limits<int>::max())));
@@ -366,7 +370,10 @@ SessionSetup ControlPanel::setup() const {
   e.config.material.kn = kn_->value();
   e.config.tolerances.unbalancedForce = tolUnbalanced_->value();
   e.config.tolerances.kineticRatio = tolKinetic_->value();
-  for (int a = 0; a < 3; ++a) e.stressRatio[static_cast<std::size_t>(a)] = ratio_[a]->value();
+  // A ratio the box shows rounded (1.2345 as 1.23) or clamped stays as it is until the user changes it.
+  for (int a = 0; a < 3; ++a)
+    if (ratio_[a]->value() != ratioInBox_[static_cast<std::size_t>(a)])
+      e.stressRatio[static_cast<std::size_t>(a)] = ratio_[a]->value();
   if (size_->value() != shown_.experiment.sample.lx) e.sample.lx = e.sample.ly = e.sample.lz = size_->value();
   e.sample.keep = keep_->value();
   e.sweep.seed = static_cast<std::uint64_t>(seed_->value());

@@ -114,6 +114,7 @@ class ControlPanel : public QWidget {
   bool updating_ = false;
   QDoubleSpinBox *pressure_, *kn_, *tolUnbalanced_, *tolKinetic_, *size_, *keep_, *mu_;
   std::array<QDoubleSpinBox*, 3> ratio_{};
+  std::array<double, 3> ratioInBox_{1.0, 1.0, 1.0};  ///< what setSetup() put in the ratio boxes
   QSpinBox *seed_, *stepSize_;
   QComboBox* method_;
   QCheckBox* friction_;
