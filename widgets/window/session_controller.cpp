@@ -58,6 +58,19 @@ void SessionWorker::fail(const std::string& message) {
   emit errorMail();
 }
 
+// The walls' new targets, sigma = pressure * ratio. The setup records them only once the engine took them
+// (it refuses a bad stress with an exception, reported by the caller); the run then relaxes to them.
+void SessionWorker::applyLoad(double pressure, const std::array<double, 3>& ratio) {
+  std::array<double, 3> sigma{};
+  for (std::size_t i = 0; i < 3; ++i) sigma[i] = pressure * ratio[i];
+  session_->simulation().setTargetStress(sigma);
+  setup_.task.pressure = pressure;
+  setup_.experiment.stressRatio = ratio;
+  resumeAfterChange();
+  if (wantRun_ && status_ == RunStatus::Running) running_ = true;
+  publish();
+}
+
 void SessionWorker::install(std::unique_ptr<pipeline::SampleSession> session, const SessionSetup& setup) {
   session_ = std::move(session);
   setup_ = setup;
@@ -102,22 +115,10 @@ void SessionWorker::apply(Command& c) {
       stepsLeft_ = std::max<std::int64_t>(1, s->steps);
     } else if (auto* p = std::get_if<cmd::SetPressure>(&c)) {
       if (!session_) return;
-      std::array<double, 3> sigma{};
-      for (std::size_t i = 0; i < 3; ++i) sigma[i] = p->pressure * setup_.experiment.stressRatio[i];
-      session_->simulation().setTargetStress(sigma);
-      setup_.task.pressure = p->pressure;
-      resumeAfterChange();
-      if (wantRun_ && status_ == RunStatus::Running) running_ = true;
-      publish();
+      applyLoad(p->pressure, setup_.experiment.stressRatio);
     } else if (auto* sr = std::get_if<cmd::SetStressRatio>(&c)) {
       if (!session_) return;
-      std::array<double, 3> sigma{};
-      for (std::size_t i = 0; i < 3; ++i) sigma[i] = setup_.task.pressure * sr->ratio[i];
-      session_->simulation().setTargetStress(sigma);
-      setup_.experiment.stressRatio = sr->ratio;
-      resumeAfterChange();
-      if (wantRun_ && status_ == RunStatus::Running) running_ = true;
-      publish();
+      applyLoad(setup_.task.pressure, sr->ratio);
     } else if (auto* k = std::get_if<cmd::SetKn>(&c)) {
       if (!session_) return;
       session_->simulation().setKn(k->kn);

@@ -109,6 +109,8 @@ class SessionWorker : public QObject {
   void apply(Command& c);
   void scheduleTick();
   void resumeAfterChange();
+  /// Live load change: target stresses pressure * ratio, recorded in the setup, then relax to them.
+  void applyLoad(double pressure, const std::array<double, 3>& ratio);
   void resumeAfterBlowUp();
   void runChunk();
   void publish();
