@@ -3,6 +3,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_multifit_nlinear.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -40,6 +41,17 @@ std::vector<double> toVector(const gsl_vector* v) {
   return out;
 }
 
+// The Poisson deviance residual of a bin holding `count` values where `expected` are predicted:
+// sign(expected - count) sqrt(2 (expected - count + count ln(count / expected))), written with
+// u = expected / count - 1 as sqrt(2 count (u - ln(1 + u))) so that it stays accurate near u = 0. An
+// expected count that underflowed to 0 is taken as 1e-300 of the count: a large, finite residual.
+double devianceResidual(double count, double expected) {
+  const double u = std::max(expected / count, 1e-300) - 1.0;
+  const double g =
+      std::fabs(u) < 1e-3 ? u * u * (0.5 - u * (1.0 / 3.0 - u * (0.25 - 0.2 * u))) : u - std::log1p(u);
+  return std::copysign(std::sqrt(2.0 * count * std::max(g, 0.0)), u);
+}
+
 int residuals(const gsl_vector* v, void* params, gsl_vector* f) {
   const NllsProblem& p = *static_cast<const NllsProblem*>(params);
   try {
@@ -47,7 +59,9 @@ int residuals(const gsl_vector* v, void* params, gsl_vector* f) {
     std::vector<double> s;
     binShape(p, p.beta(q), p.x(q), s);
     for (std::size_t i = 0; i < s.size(); ++i) {
-      const double r = q[0] * s[i] - p.bins.y[i];
+      const double r = p.deviance
+                           ? devianceResidual(p.bins.y[i] / p.bins.invNW[i], q[0] * s[i] / p.bins.invNW[i])
+                           : q[0] * s[i] - p.bins.y[i];
       if (!std::isfinite(r)) return GSL_EDOM;
       gsl_vector_set(f, i, r);
     }
@@ -109,7 +123,7 @@ double weightedChi2(const NllsProblem& p, double a, const std::vector<double>& s
   return chi2;
 }
 
-NllsRun runNlls(NllsProblem& prob, const std::vector<double>& start, bool reweight, int maxIterations) {
+NllsRun runNlls(NllsProblem& prob, const std::vector<double>& start, bool poisson, int maxIterations) {
   initGsl();
   const std::size_t n = prob.bins.size(), np = prob.parameterCount();
   gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
@@ -128,44 +142,47 @@ NllsRun runNlls(NllsProblem& prob, const std::vector<double>& start, bool reweig
   fdf.p = np;
   fdf.params = &prob;
   NllsRun run;
-  // A refit starts at the optimum for the previous weights. If no trust-region step lowers the cost at all,
-  // GSL's driver stops on its first iteration with GSL_EMAXITER (GSL_ENOPROG inside): for a refit that
-  // means the start is already the optimum for the new weights, to rounding.
-  auto solve = [&](const std::vector<double>& from, bool refit) {
+  // Sets up the problem at `from` (residuals, weights and Jacobian evaluated there) and, with iterate,
+  // solves it. A solve that starts at an earlier optimum may find no trust-region step that lowers the
+  // cost at all: GSL's driver then stops on its first iteration with GSL_EMAXITER (GSL_ENOPROG inside),
+  // which for such a solve means the start is already the optimum, to rounding.
+  auto solve = [&](const std::vector<double>& from, bool fromOptimum, bool iterate) {
     for (std::size_t j = 0; j < np; ++j) gsl_vector_set(x0.get(), j, from[j]);
     for (std::size_t i = 0; i < n; ++i)
-      gsl_vector_set(wts.get(), i, 1.0 / (prob.bins.sigma[i] * prob.bins.sigma[i]));
+      gsl_vector_set(wts.get(), i, prob.deviance ? 1.0 : 1.0 / (prob.bins.sigma[i] * prob.bins.sigma[i]));
     int st = gsl_multifit_nlinear_winit(x0.get(), wts.get(), &fdf, ws.get());
+    if (st != GSL_SUCCESS || !iterate) return st;
     int info = 0;
-    if (st == GSL_SUCCESS)
-      st = gsl_multifit_nlinear_driver(static_cast<std::size_t>(maxIterations), 1e-10, 1e-10, 0.0, nullptr,
-                                       nullptr, &info, ws.get());
+    st = gsl_multifit_nlinear_driver(static_cast<std::size_t>(maxIterations), 1e-10, 1e-10, 0.0, nullptr,
+                                     nullptr, &info, ws.get());
     const std::size_t niter = gsl_multifit_nlinear_niter(ws.get());
     run.iterations += static_cast<int>(niter);
-    if (refit && st == GSL_EMAXITER && niter <= 1) st = GSL_SUCCESS;
+    if (fromOptimum && st == GSL_EMAXITER && niter <= 1) st = GSL_SUCCESS;
     return st;
   };
-  run.status = solve(start, false);
-  // IRLS: sigma_i^2 = A P_i / (N width_i) from the current fit; the fixed point solves
-  // sum (n_i - mu_i) mu_i' / mu_i = 0, the binned Poisson likelihood equation (no Neyman bias).
-  for (int round = 0; reweight && round < 20 && run.status == GSL_SUCCESS; ++round) {
-    const std::vector<double> prev = toVector(gsl_multifit_nlinear_position(ws.get()));
+  run.status = solve(start, false, true);
+  if (poisson) {
+    // The weighted solution (sigmas from the observed counts) starts the minimisation of the deviance.
+    const std::vector<double> first =
+        run.status == GSL_SUCCESS ? toVector(gsl_multifit_nlinear_position(ws.get())) : start;
+    prob.deviance = true;
+    run.status = solve(first, run.status == GSL_SUCCESS, true);
+    prob.deviance = false;
+    const std::vector<double> best = toVector(gsl_multifit_nlinear_position(ws.get()));
+    // sigma_i^2 = A P_i / (N width_i) from the fitted law (a bin where it predicts nothing keeps its
+    // observed sigma), then the weighted problem set up at the solution for its Jacobian.
     std::vector<double> sh;
     try {
-      binShape(prob, prob.beta(prev), prob.x(prev), sh);
+      binShape(prob, prob.beta(best), prob.x(best), sh);
     } catch (const InvalidInput&) {
-      break;  // parameters ran out of range: keep the current solution
+      sh.assign(n, 0.0);  // parameters out of range: every bin keeps its observed sigma
     }
-    bool usable = true;
-    for (std::size_t i = 0; i < n; ++i) usable = usable && prev[0] * sh[i] > 0.0 && std::isfinite(sh[i]);
-    if (!usable) break;
-    for (std::size_t i = 0; i < n; ++i) prob.bins.sigma[i] = std::sqrt(prev[0] * sh[i] * prob.bins.invNW[i]);
-    run.status = solve(prev, true);
-    const std::vector<double> now = toVector(gsl_multifit_nlinear_position(ws.get()));
-    double change = 0.0;
-    for (std::size_t j = 0; j < np; ++j)
-      change = std::max(change, std::fabs(now[j] - prev[j]) / (1e-3 + std::fabs(prev[j])));
-    if (change < 1e-9) break;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double sigma = std::sqrt(best[0] * sh[i] * prob.bins.invNW[i]);
+      if (std::isfinite(sigma) && sigma > 0.0) prob.bins.sigma[i] = sigma;
+    }
+    const int st = solve(best, true, false);
+    if (run.status == GSL_SUCCESS && st != GSL_SUCCESS) run.status = st;
   }
   run.params = toVector(gsl_multifit_nlinear_position(ws.get()));
   const gsl_matrix* jac = gsl_multifit_nlinear_jac(ws.get());

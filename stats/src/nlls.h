@@ -27,6 +27,9 @@ struct NllsProblem {
   BinModel binModel = BinModel::Integrated;
   FitBins bins;
   double fixedX = std::numeric_limits<double>::quiet_NaN();
+  /// Residuals are the Poisson deviance residuals of the bins' counts (unit weights), so the solver
+  /// minimises the binned Poisson deviance itself; otherwise they are A P_i - y_i with weights 1/sigma_i^2.
+  bool deviance = false;
   std::size_t parameterCount() const;
   double beta(const std::vector<double>& p) const;
   double x(const std::vector<double>& p) const;  // +inf for MB
@@ -45,8 +48,12 @@ struct NllsRun {
   int covarianceStatus = 0;
 };
 
-/// Trust-region LM from `start`. With reweight, after the first solution the sigmas of p.bins are reset
-/// to the Poisson values the fitted law predicts and the fit repeated until the weights settle (IRLS).
-NllsRun runNlls(NllsProblem& p, const std::vector<double>& start, bool reweight, int maxIterations);
+/// Trust-region LM from `start` with the sigmas of p.bins. With poisson, the first solution starts a second
+/// solve that minimises the binned Poisson deviance (the estimate that model weights, iterated to their
+/// fixed point, would give; iterating them diverges where the law predicts almost nothing in bins that
+/// hold counts); the sigmas of p.bins are then the Poisson values the fitted law predicts, and the
+/// Jacobian and covariance are those of the least-squares problem with these weights at the solution
+/// (the expected Fisher information).
+NllsRun runNlls(NllsProblem& p, const std::vector<double>& start, bool poisson, int maxIterations);
 
 }  // namespace elaston::stats::detail

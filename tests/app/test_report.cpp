@@ -13,6 +13,8 @@
 #include "elaston/stats/distributions.h"
 #include "elaston/stats/histogram.h"
 #include "elaston/stats/histogram_fit.h"
+#include "elaston/stats/rng.h"
+#include "elaston/stats/sampling.h"
 #include "pipeline/analysis.h"
 #include "pipeline/files.h"
 #include "pipeline/outputs.h"
@@ -185,10 +187,14 @@ TEST(Report, LetterRSquaredIsStatedAsFoundForEachLaw) {
   EXPECT_NE(v.find("does not discriminate"), std::string::npos) << v;
 }
 
-// ---- 3. A letter's fit whose parameters are not determined is not ok --------------------------------------
+// ---- 3. The letter's MB fit on real contacts, and fits whose parameters are not determined -------------
 
-TEST(LetterFit, UndeterminedParametersOnTheQuickPresetsContactsAreNotOk) {
-  // The walkthrough's p = 10 contacts: the MB force-histogram fit converges to beta = 1.3e5 +- 1.8e15.
+TEST(LetterFit, TheMbForceFitOnTheQuickPresetsContactsIsTheirBinnedLikelihoodMaximum) {
+  // The walkthrough's p = 10 contacts. The MB force-histogram fit once ended at beta = 1.3e5 +- 1.8e15
+  // (its reweighting diverged) and was turned down as undetermined, so the report had no MB R^2 to set
+  // beside BE's. Its answer is the binned Poisson likelihood maximum: beta = 175.3 and R^2 = -0.359 by an
+  // independent computation (numpy, the same Freedman-Diaconis bins merged to >= 5 counts, a grid of
+  // 2001 log-spaced betas, 0.27% apart). MB does not describe these forces, and R^2 < 0 says so.
   const CsvTable t = parseCsv(readFile(ELASTON_TEST_DATA "/quick_p10_contacts.csv"), "quick_p10_contacts");
   std::vector<double> energies, forces;
   for (const auto& row : t.rows) {
@@ -198,25 +204,27 @@ TEST(LetterFit, UndeterminedParametersOnTheQuickPresetsContactsAreNotOk) {
   ASSERT_EQ(forces.size(), 1006u);
   const ContactAnalysis c = analyseContacts(energies, forces, kKn, 0, 1);
   const auto& mb = c.fits.letterMb.forceFit;
-  // The fit itself is what it was: only its verdict changes.
-  EXPECT_NEAR(mb.beta, 133083.79088248179, 1e-6 * 133083.79088248179);
-  EXPECT_GT(mb.betaError, 1e14);
-  EXPECT_FALSE(mb.ok);
-  EXPECT_NE(mb.message.find("not determined"), std::string::npos) << mb.message;
-  EXPECT_TRUE(c.fits.letterBe.forceFit.ok) << c.fits.letterBe.forceFit.message;
-  // fits.csv: every ok row of the letter's method has finite errors within 10x the value.
+  ASSERT_TRUE(mb.ok) << mb.message;
+  EXPECT_NEAR(mb.beta, 175.3, 0.003 * 175.3);
+  EXPECT_NEAR(mb.rSquared, -0.359, 0.005);
+  EXPECT_TRUE(std::isfinite(mb.betaError) && mb.betaError > 0.0 && mb.betaError <= 10 * mb.beta);
+  EXPECT_TRUE(c.fits.letterMb.energyFit.ok) << c.fits.letterMb.energyFit.message;  // the second step runs
+  // BE on the same bins: mu at its bound 0-, and beta the likelihood maximum at mu = 0 (numpy: 85.23 on
+  // a grid 0.2% apart, bin masses by quadrature). The reweighting used to stop after 20 rounds at
+  // beta = 132.8, 68 units of log-likelihood lower.
+  const auto& be = c.fits.letterBe.forceFit;
+  ASSERT_TRUE(be.ok) << be.message;
+  EXPECT_TRUE(be.muAtBound) << be.message;
+  EXPECT_NEAR(be.beta, 85.2, 0.003 * 85.2);
+  EXPECT_GT(be.rSquared, mb.rSquared + 1.0);  // in the letter's own terms BE wins, far from 0.999
+  // fits.csv: both letter rows are ok, with finite errors within 10x the value.
   const CsvTable fits =
       parseCsv(fitsCsvHeader() + fitsCsvRows(std::nan(""), std::nan(""), c.fits, c.extras), "fits");
   std::size_t letterRows = 0;
   for (const auto& row : fits.rows) {
     if (row[static_cast<std::size_t>(fits.column("method"))] != "letter_histogram") continue;
     ++letterRows;
-    const bool ok = row[static_cast<std::size_t>(fits.column("ok"))] == "1";
-    if (row[static_cast<std::size_t>(fits.column("model"))] == "MaxwellBoltzmann") {
-      EXPECT_FALSE(ok);
-      EXPECT_NE(row[static_cast<std::size_t>(fits.column("note"))].find("not determined"), std::string::npos);
-    }
-    if (!ok) continue;
+    EXPECT_EQ(row[static_cast<std::size_t>(fits.column("ok"))], "1");
     const double v = std::stod(row[static_cast<std::size_t>(fits.column("value1"))]);
     const double err = std::stod(row[static_cast<std::size_t>(fits.column("error1"))]);
     EXPECT_TRUE(std::isfinite(err) && err <= 10 * std::fabs(v)) << v << " +- " << err;
@@ -225,10 +233,10 @@ TEST(LetterFit, UndeterminedParametersOnTheQuickPresetsContactsAreNotOk) {
 }
 
 TEST(LetterFit, OkOnlyWithFiniteErrorsWithinTenTimesTheValue) {
-  // Forces of gamma-law energies (shape 0.35-0.5: a peak at zero that neither law has); the MB fit often
-  // runs to beta ~ 1e4 with an error that is NaN or absurd. Whatever the fits give, ok means every error
-  // given is a positive finite number, for A and beta at most 10x the value; at least one is turned down.
-  std::size_t converged = 0, turnedDown = 0;
+  // Forces of gamma-law energies (shape 0.35-0.5: a peak at zero that neither law has). Whatever the
+  // fits give, ok means every error given is a positive finite number, for A and beta at most 10x the
+  // value. On these 1000-ish contacts every fit converges and is determined.
+  std::size_t converged = 0, total = 0;
   for (double shape : {0.35, 0.39, 0.45, 0.5})
     for (std::size_t n : {500u, 1000u, 2000u}) {
       const stats::GammaEnergy law(shape, 44.0);
@@ -239,32 +247,37 @@ TEST(LetterFit, OkOnlyWithFiniteErrorsWithinTenTimesTheValue) {
       }
       const auto hf = stats::Histogram::fromData(f), he = stats::Histogram::fromData(e);
       for (auto model : {stats::ModelKind::MaxwellBoltzmann, stats::ModelKind::BoseEinstein}) {
-        stats::HistogramFit fit;
-        try {
-          fit = stats::fitLetterProcedure(hf, he, model, kKn).forceFit;
-        } catch (const std::exception&) {
-          continue;  // bad input for the second step; not this test's subject
-        }
-        const bool hasR2 = std::isfinite(fit.rSquared);  // the solver converged
-        converged += hasR2;
+        const stats::HistogramFit fit = stats::fitLetterProcedure(hf, he, model, kKn).forceFit;
+        ++total;
         auto good = [](double v, double err) {
           return std::isfinite(err) && err > 0 && err <= 10 * std::fabs(v);
         };
         // mu needs a finite error only (a mu near 0 with a larger error is consistent with 0).
         const bool determined = good(fit.amplitude, fit.amplitudeError) && good(fit.beta, fit.betaError) &&
                                 (std::isnan(fit.muError) || (std::isfinite(fit.muError) && fit.muError > 0));
-        if (fit.ok) {
-          EXPECT_TRUE(determined) << "shape " << shape << " n " << n << ": beta = " << fit.beta << " +- "
-                                  << fit.betaError << ", A = " << fit.amplitude << " +- "
-                                  << fit.amplitudeError;
-        } else if (hasR2) {
-          ++turnedDown;
-          EXPECT_NE(fit.message.find("not determined"), std::string::npos) << fit.message;
-        }
+        converged += std::isfinite(fit.rSquared);
+        EXPECT_TRUE(fit.ok) << "shape " << shape << " n " << n << ": " << fit.message;
+        EXPECT_EQ(fit.ok, determined)
+            << "shape " << shape << " n " << n << ": beta = " << fit.beta << " +- " << fit.betaError
+            << ", A = " << fit.amplitude << " +- " << fit.amplitudeError;
       }
     }
-  EXPECT_GT(converged, 10u);
-  EXPECT_GT(turnedDown, 0u);
+  EXPECT_EQ(converged, total);
+  // A fit that converges with its parameters undetermined is turned down, values kept: BE on 30 forces
+  // of shape-2 energies (6 bins) runs to beta ~ 3e-5 with A ~ 1e3 +- 3e8.
+  stats::Rng rng(4);
+  const stats::GammaEnergy law(2.0, 44.0);
+  std::vector<double> e;
+  for (int i = 0; i < 30; ++i) e.push_back(law.quantile(rng.uniform()));
+  stats::HistogramFitOptions o;
+  o.variable = stats::FitVariable::Force;
+  o.kn = kKn;
+  const auto fit = stats::fitHistogram(stats::Histogram::fromData(stats::forcesFromEnergies(e, kKn)),
+                                       stats::ModelKind::BoseEinstein, o);
+  ASSERT_TRUE(std::isfinite(fit.rSquared)) << fit.message;  // it converged
+  EXPECT_FALSE(fit.ok);
+  EXPECT_NE(fit.message.find("not determined"), std::string::npos) << fit.message;
+  EXPECT_GT(fit.amplitudeError, 10 * fit.amplitude);
 }
 
 // ---- 5. One <E>, titles that say what differs, plurals, bootstrap floors, rounding ------------------------

@@ -119,6 +119,60 @@ TEST(HistogramFit, LettersProcedureGoesOnWhenTheForceFitRunsToTheMbLimit) {
   EXPECT_EQ(be.energyFit.model, es::ModelKind::BoseEinstein);
 }
 
+// The binned Poisson log-likelihood of the MB force law on merged bins, the amplitude at its maximum
+// (sum of counts over sum of predicted counts), computed here apart from the fitter.
+double mbBinnedLogLikelihood(const std::vector<es::HistogramBin>& bins, double beta, double kn) {
+  const es::MaxwellBoltzmannForce law(es::MaxwellBoltzmannEnergy(beta), kn);
+  double counts = 0.0, predicted = 0.0;
+  std::vector<double> mass;
+  for (const auto& b : bins) {
+    mass.push_back(law.sf(b.lo) - law.sf(b.hi));
+    counts += static_cast<double>(b.count);
+    predicted += mass.back();
+  }
+  const double a = counts / predicted;
+  double ll = 0.0;
+  for (std::size_t i = 0; i < bins.size(); ++i)
+    ll += static_cast<double>(bins[i].count) * std::log(a * mass[i]) - a * mass[i];
+  return ll;
+}
+
+TEST(HistogramFit, ModelWeightsReachTheBinnedLikelihoodMaximumOfALawThatFitsBadly) {
+  // Forces of gamma-law energies of shape 0.39 (the packings' peak at zero, which MB's F^2 exp(-b F^2)
+  // cannot follow). Model weights are meant to give the binned Poisson likelihood estimate; reweighting
+  // from the fitted law alone diverged here (the tail bins, where MB predicts almost nothing, took ever
+  // larger weights) and ended at beta ~ 1e5 with an error of 1e15. The maximum found by a golden-section
+  // search over beta must be the fit's answer.
+  const double kn = 1e4;
+  const es::GammaEnergy law(0.39, 44.0);
+  std::vector<double> e;
+  for (int i = 0; i < 1000; ++i) e.push_back(law.quantile((i + 0.5) / 1000.0));
+  const auto hf = es::Histogram::fromData(es::forcesFromEnergies(e, kn));
+  es::HistogramFitOptions o;
+  o.variable = es::FitVariable::Force;
+  o.kn = kn;
+  const auto fit = es::fitHistogram(hf, es::ModelKind::MaxwellBoltzmann, o);
+  const auto bins = hf.mergedToMinCount(o.minCount).bins(true);
+  double a = std::log(10.0), b = std::log(2000.0);  // ln beta; the maximum (~170) lies well inside
+  const double g = (std::sqrt(5.0) - 1.0) / 2.0;
+  for (int k = 0; k < 200 && b - a > 1e-10; ++k) {
+    const double c = b - g * (b - a), d = a + g * (b - a);
+    if (mbBinnedLogLikelihood(bins, std::exp(c), kn) > mbBinnedLogLikelihood(bins, std::exp(d), kn))
+      b = d;
+    else
+      a = c;
+  }
+  const double betaMax = std::exp(0.5 * (a + b));
+  ASSERT_TRUE(fit.ok) << fit.message;
+  EXPECT_NEAR(fit.beta, betaMax, 1e-6 * betaMax) << fit.message;
+  EXPECT_NEAR(fit.amplitude, 1.0, 1e-6);  // the Poisson estimate keeps the total
+  // Errors from the expected Fisher information, scaled by sqrt(chi2/dof): finite, and large, since the
+  // scale carries the misfit.
+  EXPECT_TRUE(std::isfinite(fit.betaError) && fit.betaError > 0.0) << fit.betaError;
+  EXPECT_LT(fit.rSquared, 0.5);  // the letter's R^2 says plainly that MB does not describe these forces
+  EXPECT_GT(fit.chi2PerDof, 20.0);
+}
+
 TEST(HistogramFit, RSquaredDoesNotDiscriminateButChi2Does) {
   // physics.md: R^2 near 1 does not tell BE from MB. On BE data with beta mu = -2 (close to MB) both
   // laws reach R^2 > 0.998, while chi2/dof of MB is clearly worse.

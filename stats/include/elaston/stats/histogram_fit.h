@@ -29,8 +29,8 @@
 /// failed full covariance) is a finite number > 0, and for A and beta at most 10 times the parameter's
 /// magnitude (a mu near 0 with a larger error is consistent with 0: an answer, not a failure).
 /// Otherwise ok == false, the message says "parameters not determined" and names them, and every value
-/// and error is still the fit's own (e.g. MB on a force histogram with a peak at zero: beta = 1.3e5 +-
-/// 1.8e15, R^2 = -0.46); fitLetterProcedure then does not run the second step. fitHistogramAmplitude (the
+/// and error is still the fit's own (e.g. BE on 30 forces in 6 bins: beta ~ 3e-5, A ~ 1e3 +- 3e8);
+/// fitLetterProcedure then does not run the second step. fitHistogramAmplitude (the
 /// second step, beta and mu fixed) is not subject to this rule.
 
 #include <Eigen/Core>
@@ -45,9 +45,12 @@ namespace elaston::stats {
 enum class FitVariable { Energy, Force };
 enum class BinModel { Integrated, Center };
 /// Observed: sigma_i from the observed counts (Neyman chi2, the letter's; biased: bins that fluctuate down
-/// get too much weight, ~1.4 sigma on beta for 1e5 energies in 200 bins). Model (default): the fit is
-/// then repeated with sigma_i^2 from the counts the fitted law predicts until the weights settle
-/// (iteratively reweighted least squares, whose fixed point is the binned Poisson likelihood estimate).
+/// get too much weight, ~1.4 sigma on beta for 1e5 energies in 200 bins). Model (default): sigma_i^2 from
+/// the counts the fitted law predicts, and the estimate is where those weights are self-consistent, the
+/// binned Poisson likelihood maximum. It is found by minimising the Poisson deviance from the Observed
+/// solution; iterating the weights instead (IRLS) reaches the same point when it converges, but diverged
+/// for MB on a force histogram peaked at zero (beta = 1.3e5 +- 1.8e15 instead of the maximum's 175).
+/// Chi2, errors and the bound tests then use the predicted sigmas.
 enum class HistogramWeights { Model, Observed };
 
 struct HistogramFitOptions {
