@@ -60,6 +60,26 @@ std::string plural(std::size_t n, const std::string& word) {
   return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
 
+// x to `digits` significant digits, for numbers a reader compares rather than reuses (fits.csv keeps
+// every digit): R^2 to 4, Akaike weights and one-sided limits to 2, KS distances to 3.
+std::string significant(double x, int digits) {
+  if (!std::isfinite(x)) return brief(x);
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*g", digits, x);
+  return b;
+}
+std::string r2Text(double x) {
+  return significant(x, 4);
+}
+
+// "p = 10", "p = 10 and 31.6", "p = 10, 31.6 and 100".
+std::string pressureList(const std::vector<double>& p) {
+  std::string s = "p = ";
+  for (std::size_t k = 0; k < p.size(); ++k)
+    s += (k == 0 ? "" : k + 1 == p.size() ? " and " : ", ") + figureNumber(p[k]);
+  return s;
+}
+
 // The letter's procedure on our contacts, law by law, over the fitted pressures: R^2 as found, how many
 // fits are not usable and why, and what R^2 can say on these data.
 std::string letterProcedureHtml(const StudyAnalysis& a, const std::vector<std::size_t>& fitted) {
@@ -68,30 +88,32 @@ std::string letterProcedureHtml(const StudyAnalysis& a, const std::vector<std::s
   struct Law {
     std::string name;
     double lo = HUGE_VAL, hi = -HUGE_VAL;
-    std::size_t ok = 0, failed = 0, notRun = 0;
-    std::vector<double> undetermined;  // R^2 of converged fits whose parameters are not determined
+    std::size_t ok = 0;
+    std::vector<double> failed, notRun;                // their pressures
+    std::vector<double> undetermined, undeterminedR2;  // converged, parameters not determined
   };
   Law be, mb;
   be.name = "BE";
   mb.name = "MB";
   std::size_t muBelow = 0, both = 0, beHigher = 0;
-  auto tally = [](Law& L, const stats::HistogramFit& f) {
+  auto tally = [](Law& L, const stats::HistogramFit& f, double pressure) {
     if (f.ok) {
       ++L.ok;
       if (std::isfinite(f.rSquared)) L.lo = std::min(L.lo, f.rSquared), L.hi = std::max(L.hi, f.rSquared);
     } else if (f.message.empty()) {
-      ++L.notRun;
+      L.notRun.push_back(pressure);
     } else if (std::isfinite(f.rSquared)) {
-      L.undetermined.push_back(f.rSquared);  // converged (R^2 computed), parameters not determined
+      L.undetermined.push_back(pressure);  // converged (R^2 computed), parameters not determined
+      L.undeterminedR2.push_back(f.rSquared);
     } else {
-      ++L.failed;
+      L.failed.push_back(pressure);
     }
   };
   for (std::size_t i : fitted) {
     const auto& B = P[i].pooled.letterBe.forceFit;
     const auto& M = P[i].pooled.letterMb.forceFit;
-    tally(be, B);
-    tally(mb, M);
+    tally(be, B, P[i].pressure);
+    tally(mb, M, P[i].pressure);
     if (B.ok && std::isfinite(B.mu) && std::isfinite(B.muError) && B.mu < -2 * B.muError) ++muBelow;
     if (B.ok && M.ok && std::isfinite(B.rSquared) && std::isfinite(M.rSquared)) {
       ++both;
@@ -107,20 +129,20 @@ std::string letterProcedureHtml(const StudyAnalysis& a, const std::vector<std::s
            " (R<sup>2</sup> not finite)";
     else
       t += "R<sup>2</sup> " +
-           (L.lo == L.hi ? "= " + brief(L.lo) : "from " + brief(L.lo) + " to " + brief(L.hi)) + " (" +
+           (L.lo == L.hi ? "= " + r2Text(L.lo) : "from " + r2Text(L.lo) + " to " + r2Text(L.hi)) + " (" +
            std::to_string(L.ok) + " of " + plural(n, "pressure") + ")";
     std::vector<std::string> why;
     if (!L.undetermined.empty()) {
       std::string r2;
-      for (double r : L.undetermined) r2 += (r2.empty() ? "" : ", ") + brief(r);
-      why.push_back("at " + std::to_string(L.undetermined.size()) +
+      for (double r : L.undeterminedR2) r2 += (r2.empty() ? "" : ", ") + r2Text(r);
+      why.push_back("at " + pressureList(L.undetermined) +
                     " it converged but its parameters are not determined (an error not finite, or above 10 "
                     "times its value; R<sup>2</sup> " +
                     r2 + ")");
     }
-    if (L.failed) why.push_back("at " + std::to_string(L.failed) + " it did not converge");
-    if (L.notRun)
-      why.push_back("at " + std::to_string(L.notRun) + " it could not be run (too few histogram bins)");
+    if (!L.failed.empty()) why.push_back("at " + pressureList(L.failed) + " it did not converge");
+    if (!L.notRun.empty())
+      why.push_back("at " + pressureList(L.notRun) + " it could not be run (too few histogram bins)");
     for (std::size_t k = 0; k < why.size(); ++k)
       t += (k > 0       ? ", "
             : L.ok == 0 ? " (ok = 0 in fits.csv): "
@@ -230,8 +252,9 @@ std::string verdictHtml(const StudyAnalysis& a) {
   h += "</li>\n<li>Preferred energy law by AICc (BE, MB, free-shape gamma): BE at " + std::to_string(beBest) +
        ", MB at " + std::to_string(mbBest) + ", gamma at " + std::to_string(gammaBest) + ofN;
   if (minW <= maxW)
-    h += minW == maxW ? "; the Akaike weight of BE is " + brief(minW)
-                      : "; the Akaike weight of BE ranges from " + brief(minW) + " to " + brief(maxW);
+    h += minW == maxW ? "; the Akaike weight of BE is " + significant(minW, 2)
+                      : "; the Akaike weight of BE ranges from " + significant(minW, 2) + " to " +
+                            significant(maxW, 2);
   h += ".</li>\n<li>" + letterProcedureHtml(a, fitted) + "</li>\n";
   if (fl) {
     h += "<li>Force laws (f = F/&lt;F&gt;, maximum likelihood, AICc): preferred ";
@@ -335,9 +358,9 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
   // R^2 of a least-squares fit: its value when usable; a converged fit with undetermined parameters keeps
   // its R^2 with that said; a fit that failed or was not run, why.
   auto r2Cell = [](const stats::HistogramFit& f) -> std::string {
-    if (f.ok) return brief(f.rSquared);
+    if (f.ok) return r2Text(f.rSquared);
     if (f.message.empty()) return "not run";
-    if (std::isfinite(f.rSquared)) return brief(f.rSquared) + " (parameters not determined)";
+    if (std::isfinite(f.rSquared)) return r2Text(f.rSquared) + " (parameters not determined)";
     return "did not converge";
   };
   for (const auto& p : P) {
@@ -345,7 +368,7 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
     const auto& b = p.pooled.ml.boseEinstein;
     const bool ml = pressureFitted(p);
     std::string muMl = !ml            ? "&ndash;"
-                       : b.atBoundary ? "0&minus; (at bound; &gt; " + brief(b.muLowerLimit95) + ")"
+                       : b.atBoundary ? "0&minus; (at bound; &gt; " + significant(b.muLowerLimit95, 2) + ")"
                                       : valueWithErrorHtml(b.mu, b.muError);
     std::string muLetter = !L.ok              ? "&ndash;"
                            : L.muAtBound      ? "0&minus; (at bound)"
@@ -395,8 +418,8 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
         h += "<tr><td class=l>" + htmlText(stats::displayName(s.law)) + "</td><td>" +
              std::to_string(s.parameters) + "</td><td class=l>" + (s.ok ? params : htmlText(s.message)) +
              "</td><td>" + brief(s.logLikelihood) + "</td><td>" + brief(s.aicc) + "</td><td>" +
-             brief(s.deltaAicc) + "</td><td>" + brief(s.bic) + "</td><td>" + brief(s.akaikeWeight) +
-             "</td><td>" + brief(s.ks) + "</td></tr>\n";
+             brief(s.deltaAicc) + "</td><td>" + brief(s.bic) + "</td><td>" + significant(s.akaikeWeight, 2) +
+             "</td><td>" + significant(s.ks, 3) + "</td></tr>\n";
       }
       h += "</table>\n";
       if (fl.tailFitted)
@@ -417,7 +440,8 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
       auto one = [&](const char* law, const stats::GoodnessOfFitTest& t) {
         std::string r = std::string(law) + " " + bootstrapPHtml(t);
         if (t.ok)
-          r += " (KS " + brief(t.ksObserved) + (same ? "" : ", " + plural(t.replicas, "replica")) + ")";
+          r += " (KS " + significant(t.ksObserved, 3) + (same ? "" : ", " + plural(t.replicas, "replica")) +
+               ")";
         return r;
       };
       h += "<p>Parametric-bootstrap goodness of fit" +
@@ -440,7 +464,7 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
   auto term = [](const std::string& t) { return t.front() == '(' ? t : "(" + t + ")"; };
   if (L.ok)
     h += "<p>&lt;E&gt; = " + term(valueWithErrorHtml(L.slope, L.slopeError)) + " / beta + " +
-         term(valueWithErrorHtml(L.intercept, L.interceptError)) + ", R<sup>2</sup> = " + brief(L.rSquared) +
+         term(valueWithErrorHtml(L.intercept, L.interceptError)) + ", R<sup>2</sup> = " + r2Text(L.rSquared) +
          ". Under BE the slope is (3/2) Li<sub>5/2</sub>(z)/Li<sub>3/2</sub>(z): 0.770 at mu = 0&minus;, 1.5 "
          "in "
          "the MB limit, and constant only if beta mu is.</p>\n";

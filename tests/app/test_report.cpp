@@ -169,6 +169,9 @@ TEST(Report, LetterRSquaredIsStatedAsFoundForEachLaw) {
   EXPECT_NE(v.find("BE: R<sup>2</sup> from 0.9369 to 0.9722 (3 of 3 pressures)"), std::string::npos) << v;
   EXPECT_NE(v.find("MB: no usable fit at any of the 3 pressures"), std::string::npos) << v;
   EXPECT_NE(v.find("-0.455"), std::string::npos) << v;
+  // Each failure names its pressures (a count read as a pressure: "at 1 it converged ..., at 2 ...").
+  EXPECT_NE(v.find("at p = 10 it converged but its parameters are not determined"), std::string::npos) << v;
+  EXPECT_NE(v.find("at p = 31.6 and 100 it did not converge"), std::string::npos) << v;
   EXPECT_EQ(v.find("close to 1 whatever the law"), std::string::npos) << v;
   // The table shows R^2 for both laws, as the text says.
   const std::string table = section(report(e, records, a), "<h2>Our numbers", "</table>");
