@@ -119,16 +119,23 @@ std::vector<double> startValues(const NllsProblem& p) {
   return start;
 }
 
-// chi2 of the BE fit with x = -beta mu held at fixedX (0: mu = 0; inf: the MB limit), same weights.
-double constrainedChi2(const NllsProblem& p, double fixedX, int maxIterations) {
+// The fit's chi2: with model weights the Poisson deviance it minimises (G^2), else the weighted chi2.
+double fitChi2(const NllsProblem& p, bool poisson, double a, const std::vector<double>& s) {
+  return poisson ? detail::poissonDeviance(p, a, s) : detail::weightedChi2(p, a, s);
+}
+
+// chi2 of the BE fit with x = -beta mu held at fixedX (0: mu = 0; inf: the MB limit): with model weights
+// the deviance at its own maximum-likelihood point (so the rise is the likelihood-ratio statistic), else
+// with the same weights as the free fit.
+double constrainedChi2(const NllsProblem& p, double fixedX, bool poisson, int maxIterations) {
   NllsProblem q = p;
   q.fixedX = fixedX;
   try {
-    const detail::NllsRun r = detail::runNlls(q, startValues(q), false, maxIterations);
+    const detail::NllsRun r = detail::runNlls(q, startValues(q), poisson, maxIterations);
     if (r.status != GSL_SUCCESS) return kNaN;
     std::vector<double> s;
     detail::binShape(q, q.beta(r.params), q.x(r.params), s);
-    return detail::weightedChi2(q, r.params[0], s);
+    return fitChi2(q, poisson, r.params[0], s);
   } catch (const InvalidInput&) {
     return kNaN;
   }
@@ -169,8 +176,8 @@ HistogramFit fitHistogram(const Histogram& histogram, ModelKind model, const His
   fit.variable = options.variable;
   fit.binsUsed = n;
   fit.dof = n - np;
-  const detail::NllsRun run = detail::runNlls(
-      prob, startValues(prob), options.weights == HistogramWeights::Model, options.maxIterations);
+  const bool poisson = options.weights == HistogramWeights::Model;
+  const detail::NllsRun run = detail::runNlls(prob, startValues(prob), poisson, options.maxIterations);
   fit.iterations = run.iterations;
   fit.amplitude = run.params[0];
   fit.beta = prob.beta(run.params);
@@ -186,7 +193,7 @@ HistogramFit fitHistogram(const Histogram& histogram, ModelKind model, const His
   }
   std::vector<double> s;
   detail::binShape(prob, fit.beta, x, s);
-  fit.chi2 = detail::weightedChi2(prob, fit.amplitude, s);
+  fit.chi2 = fitChi2(prob, poisson, fit.amplitude, s);
   fit.chi2PerDof = fit.dof > 0 ? fit.chi2 / static_cast<double>(fit.dof) : kNaN;
   fit.errorScale = std::sqrt(fit.chi2PerDof);
   fit.rSquared = rSquared(prob, fit.amplitude, s);
@@ -199,11 +206,11 @@ HistogramFit fitHistogram(const Histogram& histogram, ModelKind model, const His
     const double sigmaX = x * std::sqrt(std::max(0.0, c(1, 1) + c(2, 2) + 2.0 * c(1, 2)));
     const double s2 = std::max(1.0, scale2);
     if (!fit.muAtBound && x < 5.0 * sigmaX) {
-      fit.deltaChi2MuZero = constrainedChi2(prob, 0.0, options.maxIterations) - fit.chi2;
+      fit.deltaChi2MuZero = constrainedChi2(prob, 0.0, poisson, options.maxIterations) - fit.chi2;
       fit.muAtBound = fit.deltaChi2MuZero < kCrit95 * s2;
     }
     if (!fit.degenerateToMB && sigmaX > 0.2) {
-      fit.deltaChi2MB = constrainedChi2(prob, HUGE_VAL, options.maxIterations) - fit.chi2;
+      fit.deltaChi2MB = constrainedChi2(prob, HUGE_VAL, poisson, options.maxIterations) - fit.chi2;
       fit.degenerateToMB = fit.deltaChi2MB < kCrit95 * s2;
     }
   }

@@ -43,14 +43,20 @@ std::vector<double> toVector(const gsl_vector* v) {
 
 // The Poisson deviance residual of a bin holding `count` values where `expected` are predicted:
 // sign(expected - count) sqrt(2 (expected - count + count ln(count / expected))), written with
-// u = expected / count - 1 as sqrt(2 count (u - ln(1 + u))) so that it stays accurate near u = 0. An
-// expected count that underflowed to 0 is taken as 1e-300 of the count: a large, finite residual.
+// t = expected / count as sqrt(2 count (t - 1 - ln t)), by its series in u = t - 1 near t = 1 so that it
+// stays accurate there. An expected count that underflowed to 0 is taken as 1e-300 of the count: a large,
+// finite residual (ln t, not log1p(u): 1e-300 - 1 rounds to -1).
 double devianceResidual(double count, double expected) {
-  const double u = std::max(expected / count, 1e-300) - 1.0;
+  const double t = std::max(expected / count, 1e-300), u = t - 1.0;
   const double g =
-      std::fabs(u) < 1e-3 ? u * u * (0.5 - u * (1.0 / 3.0 - u * (0.25 - 0.2 * u))) : u - std::log1p(u);
+      std::fabs(u) < 1e-3 ? u * u * (0.5 - u * (1.0 / 3.0 - u * (0.25 - 0.2 * u))) : u - std::log(t);
   return std::copysign(std::sqrt(2.0 * count * std::max(g, 0.0)), u);
 }
+
+// A trial point where the law cannot be evaluated (beta overflowing, say) gets this residual in every bin
+// it fails in: a step there is rejected like any step that raises the cost, where an error status would
+// end the solve.
+constexpr double kFailedResidual = 1e100;
 
 int residuals(const gsl_vector* v, void* params, gsl_vector* f) {
   const NllsProblem& p = *static_cast<const NllsProblem*>(params);
@@ -62,12 +68,12 @@ int residuals(const gsl_vector* v, void* params, gsl_vector* f) {
       const double r = p.deviance
                            ? devianceResidual(p.bins.y[i] / p.bins.invNW[i], q[0] * s[i] / p.bins.invNW[i])
                            : q[0] * s[i] - p.bins.y[i];
-      if (!std::isfinite(r)) return GSL_EDOM;
-      gsl_vector_set(f, i, r);
+      gsl_vector_set(f, i, std::isfinite(r) ? r : kFailedResidual);
     }
     return GSL_SUCCESS;
   } catch (...) {  // never let an exception cross GSL's C frames (e.g. beta overflowing to inf)
-    return GSL_EDOM;
+    for (std::size_t i = 0; i < f->size; ++i) gsl_vector_set(f, i, kFailedResidual);
+    return GSL_SUCCESS;
   }
 }
 
@@ -121,6 +127,15 @@ double weightedChi2(const NllsProblem& p, double a, const std::vector<double>& s
     chi2 += r * r;
   }
   return chi2;
+}
+
+double poissonDeviance(const NllsProblem& p, double a, const std::vector<double>& s) {
+  double d = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double r = devianceResidual(p.bins.y[i] / p.bins.invNW[i], a * s[i] / p.bins.invNW[i]);
+    d += r * r;
+  }
+  return d;
 }
 
 NllsRun runNlls(NllsProblem& prob, const std::vector<double>& start, bool poisson, int maxIterations) {

@@ -38,6 +38,9 @@ struct NllsProblem {
 /// The normalised law averaged over (or sampled in) each bin.
 void binShape(const NllsProblem& p, double beta, double x, std::vector<double>& out);
 double weightedChi2(const NllsProblem& p, double a, const std::vector<double>& shape);
+/// The binned Poisson deviance (likelihood-ratio chi2, G^2) of amplitude a times the shape against the
+/// bins' counts: 2 sum (m_i - n_i + n_i ln(n_i / m_i)).
+double poissonDeviance(const NllsProblem& p, double a, const std::vector<double>& shape);
 
 struct NllsRun {
   int status = 0;  // GSL status

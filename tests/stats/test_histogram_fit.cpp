@@ -138,39 +138,50 @@ double mbBinnedLogLikelihood(const std::vector<es::HistogramBin>& bins, double b
 }
 
 TEST(HistogramFit, ModelWeightsReachTheBinnedLikelihoodMaximumOfALawThatFitsBadly) {
-  // Forces of gamma-law energies of shape 0.39 (the packings' peak at zero, which MB's F^2 exp(-b F^2)
-  // cannot follow). Model weights are meant to give the binned Poisson likelihood estimate; reweighting
-  // from the fitted law alone diverged here (the tail bins, where MB predicts almost nothing, took ever
-  // larger weights) and ended at beta ~ 1e5 with an error of 1e15. The maximum found by a golden-section
-  // search over beta must be the fit's answer.
+  // Model weights are meant to give the binned Poisson likelihood estimate. Two force samples MB's
+  // F^2 exp(-b F^2) cannot follow:
+  // - 1000 forces of gamma-law energies of shape 0.39 (the packings' peak at zero). Reweighting from the
+  //   fitted law alone diverged here (the tail bins, where MB predicts almost nothing, took ever larger
+  //   weights) and ended at beta ~ 1e5 with an error of 1e15.
+  // - 20000 exponentially distributed forces (a pooled pressure of the paper preset, with its long tail):
+  //   in the last bins MB predicts less than 1e-16 of the counts, where a deviance written with
+  //   log1p(t - 1) was infinite.
+  // The maximum found by a golden-section search over beta must be the fit's answer.
   const double kn = 1e4;
   const es::GammaEnergy law(0.39, 44.0);
-  std::vector<double> e;
-  for (int i = 0; i < 1000; ++i) e.push_back(law.quantile((i + 0.5) / 1000.0));
-  const auto hf = es::Histogram::fromData(es::forcesFromEnergies(e, kn));
-  es::HistogramFitOptions o;
-  o.variable = es::FitVariable::Force;
-  o.kn = kn;
-  const auto fit = es::fitHistogram(hf, es::ModelKind::MaxwellBoltzmann, o);
-  const auto bins = hf.mergedToMinCount(o.minCount).bins(true);
-  double a = std::log(10.0), b = std::log(2000.0);  // ln beta; the maximum (~170) lies well inside
-  const double g = (std::sqrt(5.0) - 1.0) / 2.0;
-  for (int k = 0; k < 200 && b - a > 1e-10; ++k) {
-    const double c = b - g * (b - a), d = a + g * (b - a);
-    if (mbBinnedLogLikelihood(bins, std::exp(c), kn) > mbBinnedLogLikelihood(bins, std::exp(d), kn))
-      b = d;
-    else
-      a = c;
+  for (int n : {1000, 20000}) {
+    std::vector<double> f;
+    for (int i = 0; i < n; ++i) {
+      const double q = (i + 0.5) / n;
+      f.push_back(n == 1000 ? std::sqrt(2.0 * kn * law.quantile(q)) : -std::log1p(-q));
+    }
+    const auto hf = es::Histogram::fromData(f);
+    es::HistogramFitOptions o;
+    o.variable = es::FitVariable::Force;
+    o.kn = kn;
+    const auto fit = es::fitHistogram(hf, es::ModelKind::MaxwellBoltzmann, o);
+    const auto bins = hf.mergedToMinCount(o.minCount).bins(true);
+    // ln beta; the maximum (~170 for the first, ~1e4 for the second) lies well inside
+    double a = std::log(10.0), b = std::log(1e5);
+    const double g = (std::sqrt(5.0) - 1.0) / 2.0;
+    for (int k = 0; k < 200 && b - a > 1e-10; ++k) {
+      const double c = b - g * (b - a), d = a + g * (b - a);
+      if (mbBinnedLogLikelihood(bins, std::exp(c), kn) > mbBinnedLogLikelihood(bins, std::exp(d), kn))
+        b = d;
+      else
+        a = c;
+    }
+    const double betaMax = std::exp(0.5 * (a + b));
+    ASSERT_TRUE(fit.ok) << n << ": " << fit.message;
+    EXPECT_NEAR(fit.beta, betaMax, 1e-6 * betaMax) << n << ": " << fit.message;
+    EXPECT_NEAR(fit.amplitude, 1.0, 1e-6) << n;  // the Poisson estimate keeps the total
+    // Errors from the expected Fisher information, scaled by sqrt(deviance/dof): finite, and large,
+    // since the scale carries the misfit.
+    EXPECT_TRUE(std::isfinite(fit.betaError) && fit.betaError > 0.0) << n << ": " << fit.betaError;
+    EXPECT_TRUE(std::isfinite(fit.chi2)) << n;
+    EXPECT_LT(fit.rSquared, 0.5) << n;  // the letter's R^2 says plainly that MB does not describe these
+    EXPECT_GT(fit.chi2PerDof, 20.0) << n;
   }
-  const double betaMax = std::exp(0.5 * (a + b));
-  ASSERT_TRUE(fit.ok) << fit.message;
-  EXPECT_NEAR(fit.beta, betaMax, 1e-6 * betaMax) << fit.message;
-  EXPECT_NEAR(fit.amplitude, 1.0, 1e-6);  // the Poisson estimate keeps the total
-  // Errors from the expected Fisher information, scaled by sqrt(chi2/dof): finite, and large, since the
-  // scale carries the misfit.
-  EXPECT_TRUE(std::isfinite(fit.betaError) && fit.betaError > 0.0) << fit.betaError;
-  EXPECT_LT(fit.rSquared, 0.5);  // the letter's R^2 says plainly that MB does not describe these forces
-  EXPECT_GT(fit.chi2PerDof, 20.0);
 }
 
 TEST(HistogramFit, RSquaredDoesNotDiscriminateButChi2Does) {

@@ -8,7 +8,9 @@
 /// letterAmplitude). Parameters inside the fit: A, ln beta and theta = ln(-mu), so beta > 0 and mu < 0
 /// hold by construction. Weights 1/sigma_i^2 with Poisson sigma_i (see HistogramWeights); bins are first
 /// merged to >= minCount counts (no empty bin ever enters). Errors: covariance (J^T W J)^-1 scaled by
-/// chi2/dof, i.e. parameter errors scaled by sqrt(chi2/dof), then transformed to (A, beta, mu).
+/// chi2/dof (with model weights chi2 is the deviance, see HistogramWeights), i.e. parameter errors scaled
+/// by sqrt(chi2/dof), then transformed to (A, beta, mu). R^2 is not what the fit maximises: an unweighted
+/// fit of the densities would reach a higher R^2 with a worse likelihood.
 /// R^2 = 1 - SS_res / SS_tot on the (unweighted) densities, as the letter quotes it; note that R^2 close to 1
 /// does not discriminate BE from MB (physics.md): use chi2/dof and the unbinned fits of ml_fit.h.
 ///
@@ -50,7 +52,10 @@ enum class BinModel { Integrated, Center };
 /// binned Poisson likelihood maximum. It is found by minimising the Poisson deviance from the Observed
 /// solution; iterating the weights instead (IRLS) reaches the same point when it converges, but diverged
 /// for MB on a force histogram peaked at zero (beta = 1.3e5 +- 1.8e15 instead of the maximum's 175).
-/// Chi2, errors and the bound tests then use the predicted sigmas.
+/// Then chi2 is the Poisson deviance G^2 = 2 sum (m_i - n_i + n_i ln(n_i / m_i)) that the fit minimises (the
+/// Pearson sum is dominated by tail bins where a law that fits badly predicts 1e-20 of a count), the errors
+/// come from the expected Fisher information (J^T W J with the predicted sigmas) scaled by G^2/dof, and the
+/// bound tests below compare deviances at each constrained maximum (likelihood ratios).
 enum class HistogramWeights { Model, Observed };
 
 struct HistogramFitOptions {
