@@ -72,6 +72,11 @@ std::string r2Text(double x) {
   return significant(x, 4);
 }
 
+// A count of pressures after "at": "none" for 0, so that "at 0" is not read as a pressure.
+std::string atCount(std::size_t k) {
+  return k == 0 ? "none" : std::to_string(k);
+}
+
 // "p = 10", "p = 10 and 31.6", "p = 10, 31.6 and 100".
 std::string pressureList(const std::vector<double>& p) {
   std::string s = "p = ";
@@ -246,11 +251,11 @@ std::string verdictHtml(const StudyAnalysis& a) {
   h += "<li>Unbinned maximum likelihood: at " + std::to_string(atBound) + ofN +
        " the Bose-Einstein fit of the energies runs to its bound mu &rarr; 0&minus; (mu = 0 is the "
        "largest value the law allows); at " +
-       std::to_string(degenerate) + " it runs to the Maxwell-Boltzmann limit mu &rarr; &minus;&infin;. ";
+       atCount(degenerate) + " it runs to the Maxwell-Boltzmann limit mu &rarr; &minus;&infin;. ";
   if (atBound == n)
     h += "The data do not support a finite negative mu such as the letter's &minus;0.0056 &plusmn; 0.0009.";
-  h += "</li>\n<li>Preferred energy law by AICc (BE, MB, free-shape gamma): BE at " + std::to_string(beBest) +
-       ", MB at " + std::to_string(mbBest) + ", gamma at " + std::to_string(gammaBest) + ofN;
+  h += "</li>\n<li>Preferred energy law by AICc (BE, MB, free-shape gamma): BE at " + atCount(beBest) +
+       ", MB at " + atCount(mbBest) + ", gamma at " + std::to_string(gammaBest) + ofN;
   if (minW <= maxW)
     h += minW == maxW ? "; the Akaike weight of BE is " + significant(minW, 2)
                       : "; the Akaike weight of BE ranges from " + significant(minW, 2) + " to " +

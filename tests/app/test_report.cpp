@@ -106,7 +106,7 @@ TEST(Report, NothingFittedSaysSoAndDrawsNoVerdict) {
   for (const char* claim : {"borne out", "preferred", "ranges from", "0 of 0", "computed from the fits"})
     EXPECT_EQ(v.find(claim), std::string::npos) << claim << "\n" << v;
   const std::string html = report(e, records, a);
-  for (const char* claim : {"borne out", "ranges from", "0 of 0", "BE at 0", "from 1 to 0"})
+  for (const char* claim : {"borne out", "ranges from", "0 of 0", "BE at 0", "BE at none", "from 1 to 0"})
     EXPECT_EQ(html.find(claim), std::string::npos) << claim;
   // The model comparison of the pressure says why it has no fit instead of an empty line.
   EXPECT_NE(section(html, "<h2>Model comparison", "<h2>").find("not fitted"), std::string::npos);
@@ -165,7 +165,10 @@ TEST(Report, LetterRSquaredIsStatedAsFoundForEachLaw) {
     P[i].pooled.letterMb.forceFit.ok = false;
     P[i].pooled.letterMb.forceFit.rSquared = i == 0 ? -0.455 : std::nan("");
   }
+  for (auto& p : P) p.pooled.ml.boseEinstein.degenerateToMB = false;
   std::string v = verdictHtml(a);
+  // A count of none reads as a word, not as a pressure ("at 0 it runs to ...").
+  EXPECT_NE(v.find("at none it runs to the Maxwell-Boltzmann limit"), std::string::npos) << v;
   EXPECT_NE(v.find("BE: R<sup>2</sup> from 0.9369 to 0.9722 (3 of 3 pressures)"), std::string::npos) << v;
   EXPECT_NE(v.find("MB: no usable fit at any of the 3 pressures"), std::string::npos) << v;
   EXPECT_NE(v.find("-0.455"), std::string::npos) << v;
