@@ -69,7 +69,13 @@ std::string significant(double x, int digits) {
   return b;
 }
 std::string r2Text(double x) {
+  if (x < 1.0 && x >= 0.99995) return "&gt; 0.9999";  // not "1": only a perfect fit has R^2 = 1
   return significant(x, 4);
+}
+// "= 0.9358", or "&gt; 0.9999".
+std::string r2Clause(double x) {
+  const std::string t = r2Text(x);
+  return t.rfind("&gt;", 0) == 0 ? t : "= " + t;
 }
 
 // A count of pressures after "at": "none" for 0, so that "at 0" is not read as a pressure.
@@ -469,7 +475,7 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
   auto term = [](const std::string& t) { return t.front() == '(' ? t : "(" + t + ")"; };
   if (L.ok)
     h += "<p>&lt;E&gt; = " + term(valueWithErrorHtml(L.slope, L.slopeError)) + " / beta + " +
-         term(valueWithErrorHtml(L.intercept, L.interceptError)) + ", R<sup>2</sup> = " + r2Text(L.rSquared) +
+         term(valueWithErrorHtml(L.intercept, L.interceptError)) + ", R<sup>2</sup> " + r2Clause(L.rSquared) +
          ". Under BE the slope is (3/2) Li<sub>5/2</sub>(z)/Li<sub>3/2</sub>(z): 0.770 at mu = 0&minus;, 1.5 "
          "in "
          "the MB limit, and constant only if beta mu is.</p>\n";

@@ -307,6 +307,13 @@ TEST(Report, EnsembleTableGivesThePooledMeanEnergy) {
       ASSERT_FALSE(f.spec.series[0].y.empty());
       EXPECT_EQ(f.spec.series[0].y[0], p.pooled.meanEnergy);
     }
+  // A line fit that is close to perfect but not perfect does not read "R^2 = 1".
+  StudyAnalysis b = a;
+  b.ensemble.meanEnergyVsInverseBeta.ok = true;
+  b.ensemble.meanEnergyVsInverseBeta.rSquared = 0.999994;
+  const std::string line = section(report(e, records, b), "<h2>Ensemble", "<table");
+  EXPECT_NE(line.find("R<sup>2</sup> &gt; 0.9999"), std::string::npos) << line;
+  EXPECT_EQ(line.find("R<sup>2</sup> = 1"), std::string::npos) << line;
 }
 
 TEST(Report, EveryFigureHasItsOwnTitleAndOneSampleIsSingular) {
