@@ -128,10 +128,10 @@ std::vector<Row> rowsOf(const stats::SampleAnalysis& pooled, const PressureExtra
     }
     rows.push_back(r);
   }
-  auto letter = [&](const stats::LetterProcedureFit& L, const char* model) {
+  auto letter = [&](const stats::LetterProcedureFit& L, const char* model, bool unweighted) {
     Row r;
     r.model = model;
-    r.method = "letter_histogram";
+    r.method = unweighted ? "letter_histogram_unweighted" : "letter_histogram";
     r.variable = "force";
     r.n = pooled.contacts;
     r.k = L.forceFit.model == stats::ModelKind::BoseEinstein ? 3 : 2;
@@ -140,17 +140,20 @@ std::vector<Row> rowsOf(const stats::SampleAnalysis& pooled, const PressureExtra
                 {"C", L.forceFit.letterAmplitude, L.forceFit.letterAmplitudeError}};
     r.r2 = L.forceFit.rSquared;
     r.ok = L.forceFit.ok;
-    r.note = "weighted NLLS on the force histogram (" + std::to_string(L.forceFit.binsUsed) + " bins); " +
+    r.note = std::string(unweighted ? "unweighted" : "weighted") + " NLLS on the force histogram (" +
+             std::to_string(L.forceFit.binsUsed) + " bins); " +
              (!L.forceFit.ok   ? std::string("energy histogram step not run (the force fit is not usable)")
               : L.energyFit.ok ? "energy histogram with beta, mu fixed: R2 = " + brief(L.energyFit.rSquared)
                                : "energy histogram with beta, mu fixed: " + L.energyFit.message) +
              (L.forceFit.message.empty() ? "" : "; " + L.forceFit.message);
     rows.push_back(r);
   };
-  if (pooled.letterBe.forceFit.ok || !pooled.letterBe.forceFit.message.empty())
-    letter(pooled.letterBe, "BoseEinstein");
-  if (pooled.letterMb.forceFit.ok || !pooled.letterMb.forceFit.message.empty())
-    letter(pooled.letterMb, "MaxwellBoltzmann");
+  auto both = [&](const stats::LetterProcedureFit& be, const stats::LetterProcedureFit& mb, bool unweighted) {
+    if (be.forceFit.ok || !be.forceFit.message.empty()) letter(be, "BoseEinstein", unweighted);
+    if (mb.forceFit.ok || !mb.forceFit.message.empty()) letter(mb, "MaxwellBoltzmann", unweighted);
+  };
+  both(pooled.letterBe, pooled.letterMb, false);
+  both(pooled.letterBeUnweighted, pooled.letterMbUnweighted, true);
   for (const auto& sc : x.forceLaws.scores) {
     Row r;
     r.model = sc.name;

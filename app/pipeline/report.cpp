@@ -173,6 +173,38 @@ std::string letterProcedureHtml(const StudyAnalysis& a, const std::vector<std::s
   else if (both)
     h += " Where both fits are usable (" + plural(both, "pressure") +
          "), BE has the higher R<sup>2</sup> at " + std::to_string(beHigher) + ".";
+
+  // The same laws with every bin weighing the same: the fits that maximise R^2. Can any weighting reach
+  // the letter's 0.999, and how much does a least-squares beta depend on the weights?
+  Law beU, mbU;
+  std::size_t reaches = 0, compared = 0;
+  double maxShift = 0.0;
+  for (std::size_t i : fitted) {
+    const auto& U = P[i].pooled.letterBeUnweighted.forceFit;
+    const auto& B = P[i].pooled.letterBe.forceFit;
+    tally(beU, U, P[i].pressure);
+    tally(mbU, P[i].pooled.letterMbUnweighted.forceFit, P[i].pressure);
+    if (U.ok && std::isfinite(U.rSquared)) reaches += U.rSquared >= 0.9985;  // 0.999 to 3 decimals
+    if (U.ok && B.ok && B.beta > 0) {
+      ++compared;
+      maxShift = std::max(maxShift, std::fabs(U.beta / B.beta - 1.0));
+    }
+  }
+  if (beU.ok && beU.lo <= beU.hi) {
+    auto range = [](const Law& L) {
+      return L.lo == L.hi ? "= " + r2Text(L.lo) : "from " + r2Text(L.lo) + " to " + r2Text(L.hi);
+    };
+    h += " With every bin weighing the same (unweighted least squares, the fit that maximises "
+         "R<sup>2</sup>; rows <code>letter_histogram_unweighted</code> in fits.csv), BE reaches "
+         "R<sup>2</sup> " +
+         range(beU) + " (" + std::to_string(beU.ok) + " of " + plural(n, "pressure") + ")";
+    if (mbU.ok && mbU.lo <= mbU.hi) h += ", MB " + range(mbU);
+    h += ": the letter's R<sup>2</sup> = 0.999 is reached at " +
+         (reaches == 0 ? "none" : std::to_string(reaches)) + " of them.";
+    if (compared)
+      h += " The unweighted BE beta differs from the weighted one by up to " +
+           significant(100.0 * maxShift, 2) + "%: a least-squares beta depends on how the bins are weighted.";
+  }
   return h + " The table below gives R<sup>2</sup> for both laws.";
 }
 }  // namespace

@@ -61,6 +61,10 @@ SampleAnalysis analyse(std::vector<double> energies, std::vector<double> forces,
       const Histogram he = Histogram::fromData(energies, o.histogram);
       a.letterBe = fitLetterProcedure(hf, he, ModelKind::BoseEinstein, o.kn, o.histogramFit);
       a.letterMb = fitLetterProcedure(hf, he, ModelKind::MaxwellBoltzmann, o.kn, o.histogramFit);
+      HistogramFitOptions flat = o.histogramFit;
+      flat.weights = HistogramWeights::Unweighted;
+      a.letterBeUnweighted = fitLetterProcedure(hf, he, ModelKind::BoseEinstein, o.kn, flat);
+      a.letterMbUnweighted = fitLetterProcedure(hf, he, ModelKind::MaxwellBoltzmann, o.kn, flat);
     } catch (const InvalidInput& e) {
       a.letterMessage = std::string("letter's fits not run: ") + e.what();
     }

@@ -68,6 +68,7 @@ NllsProblem makeProblem(const char* where, const Histogram& h, ModelKind model, 
   p.kn = o.kn;
   p.binModel = o.binModel;
   p.bins = detail::usableBins(h, o.minCount);
+  if (o.weights == HistogramWeights::Unweighted) p.bins.sigma.assign(p.bins.size(), 1.0);
   if (p.bins.size() < nParams + 1)
     detail::fail(where, "the histogram has " + std::to_string(p.bins.size()) +
                             " usable bins after merging to >= " + std::to_string(o.minCount) +
@@ -204,7 +205,8 @@ HistogramFit fitHistogram(const Histogram& histogram, ModelKind model, const His
     // Is a bound excluded? Only worth a constrained refit when the estimate is near it (Wald, 5 sigma).
     const auto c = [&](std::size_t a, std::size_t b) { return run.covariance[a * np + b] * scale2; };
     const double sigmaX = x * std::sqrt(std::max(0.0, c(1, 1) + c(2, 2) + 2.0 * c(1, 2)));
-    const double s2 = std::max(1.0, scale2);
+    // Poisson weights: chi2/dof below 1 does not shrink the test; unweighted, SS/dof is the only scale.
+    const double s2 = options.weights == HistogramWeights::Unweighted ? scale2 : std::max(1.0, scale2);
     if (!fit.muAtBound && x < 5.0 * sigmaX) {
       fit.deltaChi2MuZero = constrainedChi2(prob, 0.0, poisson, options.maxIterations) - fit.chi2;
       fit.muAtBound = fit.deltaChi2MuZero < kCrit95 * s2;

@@ -104,9 +104,12 @@ TEST(Outputs, FitsCsvHasEveryModelWithFiniteParameters) {
       EXPECT_TRUE(std::isfinite(std::stod(row[static_cast<std::size_t>(t.column("value1"))]))) << key;
     }
   }
-  for (const char* k : {"BoseEinstein/ml/energy", "MaxwellBoltzmann/ml/energy", "Gamma/ml/energy",
-                        "BoseEinstein/letter_histogram/force", "Radjai/ml/f=F/<F>", "QModel/ml/f=F/<F>",
-                        "MuethJaegerNagel/ml/f=F/<F>", "StretchedExponentialTail/ml_tail/f=F/<F>"})
+  for (const char* k :
+       {"BoseEinstein/ml/energy", "MaxwellBoltzmann/ml/energy", "Gamma/ml/energy",
+        "BoseEinstein/letter_histogram/force", "MaxwellBoltzmann/letter_histogram/force",
+        "BoseEinstein/letter_histogram_unweighted/force",
+        "MaxwellBoltzmann/letter_histogram_unweighted/force", "Radjai/ml/f=F/<F>", "QModel/ml/f=F/<F>",
+        "MuethJaegerNagel/ml/f=F/<F>", "StretchedExponentialTail/ml_tail/f=F/<F>"})
     EXPECT_TRUE(seen.count(k)) << k;
 }
 

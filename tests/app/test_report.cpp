@@ -175,6 +175,22 @@ TEST(Report, LetterRSquaredIsStatedAsFoundForEachLaw) {
   // Each failure names its pressures (a count read as a pressure: "at 1 it converged ..., at 2 ...").
   EXPECT_NE(v.find("at p = 10 it converged but its parameters are not determined"), std::string::npos) << v;
   EXPECT_NE(v.find("at p = 31.6 and 100 it did not converge"), std::string::npos) << v;
+  // The unweighted fits (the highest R^2 each law can reach) are stated beside them, with how often BE
+  // reaches the letter's 0.999 and how far the weights move beta.
+  const double beU[3] = {0.99, 0.9992, 0.995};
+  for (std::size_t i = 0; i < 3; ++i) {
+    auto& u = P[i].pooled.letterBeUnweighted.forceFit;
+    auto& b = P[i].pooled.letterBe.forceFit;
+    if (!(b.beta > 0)) b.beta = 1.0;
+    u.ok = true;
+    u.rSquared = beU[i];
+    u.beta = 1.5 * b.beta;
+  }
+  v = verdictHtml(a);
+  EXPECT_NE(v.find("BE reaches R<sup>2</sup> from 0.99 to 0.9992 (3 of 3 pressures)"), std::string::npos)
+      << v;
+  EXPECT_NE(v.find("0.999 is reached at 1 of them"), std::string::npos) << v;
+  EXPECT_NE(v.find("differs from the weighted one by up to 50%"), std::string::npos) << v;
   EXPECT_EQ(v.find("close to 1 whatever the law"), std::string::npos) << v;
   // The table shows R^2 for both laws, as the text says.
   const std::string table = section(report(e, records, a), "<h2>Our numbers", "</table>");

@@ -184,6 +184,52 @@ TEST(HistogramFit, ModelWeightsReachTheBinnedLikelihoodMaximumOfALawThatFitsBadl
   }
 }
 
+TEST(HistogramFit, UnweightedFitsGiveBackTheParametersAndTheHighestRSquared) {
+  // Noise-free BE data: every weighting gives the law back.
+  es::HistogramFitOptions flat;
+  flat.weights = es::HistogramWeights::Unweighted;
+  es::HistogramOptions ho;
+  ho.bins = 60;
+  ho.lo = 0.0;
+  ho.hi = 2.0;
+  const auto exact = es::fitHistogram(
+      es::Histogram::fromData(quantileSample(es::BoseEinsteinEnergy(5.13, -0.0056), 200000), ho),
+      es::ModelKind::BoseEinstein, flat);
+  ASSERT_TRUE(exact.ok) << exact.message;
+  EXPECT_NEAR(exact.beta, 5.13, 1e-3 * 5.13);
+  EXPECT_NEAR(exact.mu, -0.0056, 1e-2 * 0.0056);
+  EXPECT_NEAR(exact.amplitude, 1.0, 1e-4);
+  // Forces with the packings' peak at zero (gamma-law energies of shape 0.39): unweighted least squares
+  // minimises SS_res itself, so no weighting of the same law reaches a higher R^2, and a small change of
+  // beta (the amplitude refitted) lowers it.
+  const double kn = 1e4;
+  const es::GammaEnergy law(0.39, 44.0);
+  std::vector<double> e;
+  for (int i = 0; i < 2000; ++i) e.push_back(law.quantile((i + 0.5) / 2000.0));
+  const auto hf = es::Histogram::fromData(es::forcesFromEnergies(e, kn));
+  for (auto model : {es::ModelKind::BoseEinstein, es::ModelKind::MaxwellBoltzmann}) {
+    es::HistogramFitOptions o;
+    o.variable = es::FitVariable::Force;
+    o.kn = kn;
+    const auto poisson = es::fitHistogram(hf, model, o);
+    o.weights = es::HistogramWeights::Observed;
+    const auto neyman = es::fitHistogram(hf, model, o);
+    o.weights = es::HistogramWeights::Unweighted;
+    const auto best = es::fitHistogram(hf, model, o);
+    ASSERT_TRUE(best.ok && poisson.ok) << best.message << " / " << poisson.message;
+    EXPECT_GE(best.rSquared, poisson.rSquared);
+    if (std::isfinite(neyman.rSquared)) {
+      EXPECT_GE(best.rSquared, neyman.rSquared);
+    }
+    if (model == es::ModelKind::MaxwellBoltzmann)
+      for (double k : {0.99, 1.01}) {
+        const auto near = es::fitHistogramAmplitude(hf, model, k * best.beta, 0.0, o);
+        EXPECT_LT(near.rSquared, best.rSquared) << k;
+      }
+    EXPECT_GT(std::fabs(best.beta / poisson.beta - 1.0), 0.05);  // the weights move beta
+  }
+}
+
 TEST(HistogramFit, RSquaredDoesNotDiscriminateButChi2Does) {
   // physics.md: R^2 near 1 does not tell BE from MB. On BE data with beta mu = -2 (close to MB) both
   // laws reach R^2 > 0.998, while chi2/dof of MB is clearly worse.

@@ -67,7 +67,10 @@ struct SampleAnalysis {
   ModelComparison ml;           ///< BE, MB, gamma by maximum likelihood
   LetterProcedureFit letterBe;  ///< the letter's histogram procedure, BE (if letterFits)
   LetterProcedureFit letterMb;  ///< the same with MB
-  std::string letterMessage;    ///< why the letter's fits were not run, if they were not
+  /// The same two laws fitted with every bin weighing the same (HistogramWeights::Unweighted): the fits
+  /// that maximise R^2, to see whether the letter's R^2 = 0.999 is reachable with any weights.
+  LetterProcedureFit letterBeUnweighted, letterMbUnweighted;
+  std::string letterMessage;  ///< why the letter's fits were not run, if they were not
 };
 
 struct PressureAnalysis {

@@ -56,7 +56,10 @@ enum class BinModel { Integrated, Center };
 /// Pearson sum is dominated by tail bins where a law that fits badly predicts 1e-20 of a count), the errors
 /// come from the expected Fisher information (J^T W J with the predicted sigmas) scaled by G^2/dof, and the
 /// bound tests below compare deviances at each constrained maximum (likelihood ratios).
-enum class HistogramWeights { Model, Observed };
+/// Unweighted: every bin weighs the same (sigma_i = 1, plain least squares on the densities): the fit that
+/// maximises R^2, the letter's figure of merit, whatever its statistical worth (the bulk bins dominate,
+/// the tail counts for nothing). Errors from the residual variance, bound tests on Delta SS / (SS/dof).
+enum class HistogramWeights { Model, Observed, Unweighted };
 
 struct HistogramFitOptions {
   FitVariable variable = FitVariable::Energy;
