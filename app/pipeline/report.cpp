@@ -38,6 +38,14 @@ std::string valueWithErrorHtml(double v, double e) {
   return s;
 }
 
+std::string rSquaredHtml(double x) {
+  if (x < 1.0 && x >= 0.99995) return "&gt; 0.9999";  // not "1": only a perfect fit has R^2 = 1
+  if (!std::isfinite(x)) return brief(x);
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", x);
+  return b;
+}
+
 // A bootstrap p-value: at 1/(R+1) (no replica as far from its law as the data) it is the floor of what R
 // replicas resolve, reported as "p < 1/(R+1)" (rounded up, so the bound holds).
 std::string bootstrapPHtml(const stats::GoodnessOfFitTest& t) {
@@ -69,8 +77,7 @@ std::string significant(double x, int digits) {
   return b;
 }
 std::string r2Text(double x) {
-  if (x < 1.0 && x >= 0.99995) return "&gt; 0.9999";  // not "1": only a perfect fit has R^2 = 1
-  return significant(x, 4);
+  return rSquaredHtml(x);
 }
 // "= 0.9358", or "&gt; 0.9999".
 std::string r2Clause(double x) {

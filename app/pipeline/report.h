@@ -40,6 +40,8 @@ std::string verdictHtml(const StudyAnalysis& a);
 std::string htmlText(const std::string& s);
 /// A value with its standard error as a paper gives it, for HTML ("81.6 &plusmn; 3.4"; withError).
 std::string valueWithErrorHtml(double value, double error);
+/// An R^2 as the report gives it: 4 significant digits, "&gt; 0.9999" just below 1.
+std::string rSquaredHtml(double r2);
 /// A parametric-bootstrap p-value for HTML: "p = 0.31", or "p &lt; 0.048" at the floor 1/(R+1) that R
 /// replicas resolve; "not computed (why)" when the test did not run.
 std::string bootstrapPHtml(const stats::GoodnessOfFitTest& t);

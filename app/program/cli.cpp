@@ -10,6 +10,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "elaston/stats/format.h"
 #include "pipeline/analysis.h"
 #include "pipeline/experiment.h"
 #include "pipeline/files.h"
@@ -218,16 +219,25 @@ void writeAnalysisReport(const std::string& dir, const ContactAnalysis& c,
          "BE " +
          bootstrapPHtml(bb) + (bb.ok ? " (" + std::to_string(bb.replicas) + " replicas)" : "") + ", MB " +
          bootstrapPHtml(bm) + (bm.ok ? " (" + std::to_string(bm.replicas) + " replicas)" : "") + ".</p>\n";
-  const auto& L = c.fits.letterBe.forceFit;
-  h += "<p>The letter's procedure (least squares on the force histogram), BE: ";
-  if (L.ok)
-    h += "beta = " + valueWithErrorHtml(L.beta, L.betaError) + ", mu = " +
-         (L.muAtBound ? std::string("0&minus; (at its bound)") : valueWithErrorHtml(L.mu, L.muError)) +
-         ", R<sup>2</sup> = " + brief(L.rSquared);
-  else
-    h += "no usable fit (" + htmlText(L.message) + ")";
-  h += " (the letter: 5.13 &plusmn; 0.12, &minus;0.0056 &plusmn; 0.0009, 0.999). Every fit is in "
-       "<code>fits.csv</code>.</p>\n";
+  // The letter's procedure, weighted and unweighted (the highest R^2 each law reaches), BE and MB.
+  auto letterFits = [&](const stats::HistogramFit& be, const stats::HistogramFit& mb) {
+    std::string t = "BE ";
+    if (be.ok)
+      t += "beta = " + valueWithErrorHtml(be.beta, be.betaError) + ", mu = " +
+           (be.muAtBound ? std::string("0&minus; (at its bound)") : valueWithErrorHtml(be.mu, be.muError)) +
+           ", R<sup>2</sup> = " + rSquaredHtml(be.rSquared);
+    else
+      t += "no usable fit (" + htmlText(stats::reasonText(be.message)) + ")";
+    t += "; MB " + (mb.ok ? "R<sup>2</sup> = " + rSquaredHtml(mb.rSquared)
+                          : "no usable fit (" + htmlText(stats::reasonText(mb.message)) + ")");
+    return t;
+  };
+  h += "<p>The letter's procedure (least squares on the force histogram, Poisson weights): " +
+       letterFits(c.fits.letterBe.forceFit, c.fits.letterMb.forceFit) +
+       ". Unweighted (every bin alike, the highest R<sup>2</sup> each law reaches): " +
+       letterFits(c.fits.letterBeUnweighted.forceFit, c.fits.letterMbUnweighted.forceFit) +
+       ". The letter: beta = 5.13 &plusmn; 0.12, mu = &minus;0.0056 &plusmn; 0.0009, R<sup>2</sup> = 0.999. "
+       "Every fit is in <code>fits.csv</code>.</p>\n";
   for (auto& f : figures)
     h += "<figure><img src=\"figures/" + f.name + ".png\"><figcaption>" + f.spec.title +
          "</figcaption></figure>\n";

@@ -363,6 +363,13 @@ TEST(Cli, AnalyzeReadsContactsFromAnywhere) {
   const std::string html = readFile(d / "a/report.html");
   EXPECT_EQ(html.find("<F>"), std::string::npos);
   EXPECT_NE(html.find("The letter's procedure"), std::string::npos);
+  // Both laws, weighted and unweighted (the highest R^2 each reaches), beside the letter's numbers.
+  const auto letter = html.find("<p>The letter's procedure");
+  ASSERT_NE(letter, std::string::npos);
+  const std::string letterLine = html.substr(letter, html.find("</p>", letter) - letter);
+  EXPECT_NE(letterLine.find("; MB R<sup>2</sup> = "), std::string::npos) << letterLine;
+  EXPECT_NE(letterLine.find("Unweighted (every bin alike"), std::string::npos) << letterLine;
+  EXPECT_NE(letterLine.find("R<sup>2</sup> = 0.999"), std::string::npos) << letterLine;
   // The tail fit as withError gives it, once (the force comparison's own tail sentence is left out).
   EXPECT_EQ(html.find("Tail (apart from the table"), std::string::npos);
   const auto tail = html.find("<p>Tail above f = ");
