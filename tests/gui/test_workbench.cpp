@@ -14,7 +14,9 @@
 #include <QImage>
 #include <QLabel>
 #include <QLineEdit>
+#include <QProgressBar>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QTest>
@@ -246,6 +248,22 @@ TEST_F(Workbench, RunsASmallSampleToEquilibriumAndTheChartsHoldFiniteFits) {
   }
   EXPECT_TRUE(w->energyFitTable()->fitsItsWidth());
   EXPECT_TRUE(w->forceLawTable()->fitsItsWidth());
+  // On a 1024 x 680 screen every row of both tables is in view (the tab scrolls as a whole; each table
+  // used to shrink to a row and a half behind its own scroll bar), and the status bar's progress text is
+  // on one line.
+  const QSize size = w->size();
+  w->resize(1024, 680);
+  for (int i = 0; i < 5; ++i) {
+    QCoreApplication::processEvents();
+    QTest::qWait(20);
+  }
+  EXPECT_TRUE(w->energyFitTable()->showsEveryRow());
+  EXPECT_TRUE(w->forceLawTable()->showsEveryRow());
+  auto* bar = w->statusBar()->findChild<QProgressBar*>();
+  ASSERT_NE(bar, nullptr);
+  EXPECT_GE(bar->width(), bar->fontMetrics().horizontalAdvance(bar->text()) + 8) << bar->width();
+  w->resize(size);
+  QCoreApplication::processEvents();
   w->tabs()->setCurrentIndex(0);
 }
 

@@ -1,6 +1,7 @@
 #include "charts/fit_table.h"
 
 #include <QHeaderView>
+#include <QScrollBar>
 #include <QStringList>
 #include <algorithm>
 #include <cmath>
@@ -196,6 +197,21 @@ FitTable::FitTable(QWidget* parent) : QTableWidget(parent) {
     if (section != Parameters) fitParametersColumn();
   });
   verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // Rows rewrap when the width changes: the height the table asks for changes with them.
+  connect(verticalHeader(), &QHeaderView::sectionResized, this, [this] { updateGeometry(); });
+}
+
+QSize FitTable::minimumSizeHint() const {
+  QSize s = QTableWidget::minimumSizeHint();
+  const int rows = rowCount() > 0 ? verticalHeader()->length() : verticalHeader()->defaultSectionSize();
+  int h = 2 * frameWidth() + horizontalHeader()->height() + rows;
+  if (!fitsItsWidth()) h += horizontalScrollBar()->sizeHint().height();
+  s.setHeight(std::max(s.height(), h));
+  return s;
+}
+
+bool FitTable::showsEveryRow() const {
+  return verticalHeader()->length() <= viewport()->height();
 }
 
 void FitTable::setRows(std::vector<FitTableRow> rows, const std::string& summary) {
@@ -244,6 +260,7 @@ void FitTable::setRows(std::vector<FitTableRow> rows, const std::string& summary
                     return r.ok && std::isfinite(r.rSquared);
                   }));
   fitParametersColumn();
+  updateGeometry();
 }
 
 void FitTable::fitParametersColumn() {

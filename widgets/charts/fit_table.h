@@ -72,6 +72,11 @@ class FitTable : public QTableWidget {
   QString toTsv() const;
   /// True when every column is inside the viewport (no horizontal scrolling needed).
   bool fitsItsWidth() const;
+  /// True when every row is inside the viewport (no vertical scrolling needed).
+  bool showsEveryRow() const;
+  /// At least the height of the header and every row (as wrapped at the current width), so that a layout
+  /// with room for it never hides a row behind the table's own scroll bar.
+  QSize minimumSizeHint() const override;
 
  protected:
   void resizeEvent(QResizeEvent* event) override;

@@ -391,7 +391,14 @@ QWidget* MainWindow::buildChartsPanel() {
   fgl->addWidget(forceSummary_);
   fl->addWidget(eg, 2);
   fl->addWidget(fg, 3);
-  tabs_->addTab(fits, tr("Fits"));
+  // The tables ask for the height of all their rows; on a short screen the tab scrolls as a whole
+  // rather than squeezing each table to a row and a half behind its own scroll bar.
+  fitsScroll_ = new QScrollArea;
+  fitsScroll_->setWidgetResizable(true);
+  fitsScroll_->setFrameShape(QFrame::NoFrame);
+  fitsScroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  fitsScroll_->setWidget(fits);
+  tabs_->addTab(fitsScroll_, tr("Fits"));
 
   auto* sweep = new QWidget;
   auto* sl = new QVBoxLayout(sweep);
@@ -553,6 +560,9 @@ void MainWindow::buildStatusBar() {
   statusProgress_->setRange(0, 1000);
   statusProgress_->setMaximumWidth(160);
   statusProgress_->setFormat(tr("equilibrium %p%"));
+  // Its text on one line at any window width (at 1024 px the bar was squeezed and the text wrapped).
+  statusProgress_->setMinimumWidth(statusProgress_->fontMetrics().horizontalAdvance(tr("equilibrium 100%")) +
+                                   24);
   statusProgress_->setToolTip(
       tr("Towards static equilibrium: the slowest of log(measure) / log(tolerance) "
          "over the unbalanced force, the energy ratio and the wall stress error"));

@@ -19,6 +19,7 @@ class QMenu;
 class QProgressBar;
 class QSettings;
 class QSlider;
+class QScrollArea;
 class QSplitter;
 class QTabWidget;
 class QTimer;
@@ -182,6 +183,7 @@ class MainWindow : public QMainWindow {
   charts::FitTable *energyTable_ = nullptr, *forceTable_ = nullptr;
   charts::SweepChart* sweepChart_ = nullptr;
   QTabWidget* tabs_ = nullptr;
+  QScrollArea* fitsScroll_ = nullptr;  ///< the Fits tab (scrolls as a whole on a short screen)
   QSplitter *mainSplitter_ = nullptr, *chartSplitter_ = nullptr;
   QLabel *fitSummary_ = nullptr, *forceSummary_ = nullptr;
 
