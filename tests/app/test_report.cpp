@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <set>
 
 #include "app_test_support.h"
@@ -393,4 +394,55 @@ TEST(Report, BootstrapFloorAndValuesWithErrorsAsTheFiguresRoundThem) {
   std::string alpha = withError(x.forceLaws.tail.alpha, x.forceLaws.tail.alphaError);
   alpha.replace(alpha.find("\u00b1"), std::string("\u00b1").size(), "&plusmn;");
   EXPECT_NE(html.find("alpha = " + alpha), std::string::npos) << alpha;
+}
+
+// ---- 6. docs/findings.md: the paper preset's findings, on one sample per pressure
+// ---------------------------
+
+TEST(Findings, ThePaperPresetsVerdictsHoldOnOneSamplePerPressure) {
+  // What docs/findings.md states for the letter's set-up, checked on the paper preset with one sample per
+  // pressure instead of eight (about 3000 contacts each): at every pressure the BE fit of the energies runs
+  // to mu -> 0- (or stays within its errors of 0), the gamma law is preferred by AICc, and the letter's
+  // R^2 = 0.999 is reached neither with
+  // Poisson weights nor unweighted, while BE's R^2 stays above MB's.
+  TempDir d("findings");
+  std::string out;
+  ASSERT_EQ(runBinary("run --preset paper --set sweep.samples=1 --set outputs.image3d=false --set "
+                      "outputs.network=false --jobs 2 --quiet --out " +
+                          d.path,
+                      out),
+            0)
+      << out;
+  const CsvTable fits = parseCsv(readFile(d / "fits.csv"), "fits.csv");
+  auto col = [&](const std::vector<std::string>& row, const char* name) {
+    return row[static_cast<std::size_t>(fits.column(name))];
+  };
+  std::map<std::string, std::map<std::string, std::vector<std::string>>> at;  // pressure -> key -> row
+  for (const auto& row : fits.rows)
+    at[col(row, "pressure")][col(row, "model") + "/" + col(row, "method") + "/" + col(row, "variable")] = row;
+  ASSERT_EQ(at.size(), 8u);
+  for (auto& [p, rows] : at) {
+    const auto& be = rows["BoseEinstein/ml/energy"];
+    ASSERT_FALSE(be.empty()) << p;
+    // mu at its bound 0-, or (one sample has fewer contacts) within 2 errors of 0 with |beta mu| far below
+    // the letter's 0.029.
+    if (col(be, "note").find("mu at its bound 0-") == std::string::npos) {
+      const double beta = std::stod(col(be, "value1")), mu = std::stod(col(be, "value2")),
+                   muError = std::stod(col(be, "error2"));
+      EXPECT_LT(std::fabs(mu), 2 * muError) << p;
+      EXPECT_LT(std::fabs(beta * mu), 1e-4) << p;
+    }
+    EXPECT_EQ(std::stod(col(rows["Gamma/ml/energy"], "delta_aicc")), 0.0) << p;
+    EXPECT_GT(std::stod(col(be, "delta_aicc")), 20.0) << p;  // decisive even on one sample
+    const double r2 = std::stod(col(rows["BoseEinstein/letter_histogram/force"], "r2"));
+    const double r2flat = std::stod(col(rows["BoseEinstein/letter_histogram_unweighted/force"], "r2"));
+    const double r2mb = std::stod(col(rows["MaxwellBoltzmann/letter_histogram/force"], "r2"));
+    EXPECT_LT(r2, 0.9985) << p;
+    EXPECT_LT(r2flat, 0.9985) << p;
+    EXPECT_GE(r2flat, r2) << p;  // no weighting beats the unweighted fit's R^2
+    EXPECT_GT(r2, r2mb) << p;
+  }
+  const std::string v = section(readFile(d / "report.html"), "<h2>Verdict", "<h2>");
+  EXPECT_NE(v.find("is reached at none of them"), std::string::npos) << v;
+  EXPECT_NE(v.find("not borne out at any of the 8"), std::string::npos) << v;
 }
