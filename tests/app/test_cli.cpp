@@ -363,18 +363,21 @@ TEST(Cli, AnalyzeReadsContactsFromAnywhere) {
   const std::string html = readFile(d / "a/report.html");
   EXPECT_EQ(html.find("<F>"), std::string::npos);
   EXPECT_NE(html.find("The letter's procedure"), std::string::npos);
+  // The paragraph that opens with `opening` ("" if there is none).
+  auto paragraph = [&](const std::string& opening) {
+    const auto at = html.find(opening);
+    return at == std::string::npos ? std::string() : html.substr(at, html.find("</p>", at) - at);
+  };
   // Both laws, weighted and unweighted (the highest R^2 each reaches), beside the letter's numbers.
-  const auto letter = html.find("<p>The letter's procedure");
-  ASSERT_NE(letter, std::string::npos);
-  const std::string letterLine = html.substr(letter, html.find("</p>", letter) - letter);
+  const std::string letterLine = paragraph("<p>The letter's procedure");
+  ASSERT_FALSE(letterLine.empty());
   EXPECT_NE(letterLine.find("; MB R<sup>2</sup> = "), std::string::npos) << letterLine;
   EXPECT_NE(letterLine.find("Unweighted (every bin alike"), std::string::npos) << letterLine;
   EXPECT_NE(letterLine.find("R<sup>2</sup> = 0.999"), std::string::npos) << letterLine;
   // The tail fit as withError gives it, once (the force comparison's own tail sentence is left out).
   EXPECT_EQ(html.find("Tail (apart from the table"), std::string::npos);
-  const auto tail = html.find("<p>Tail above f = ");
-  ASSERT_NE(tail, std::string::npos);
-  const std::string tailLine = html.substr(tail, html.find("</p>", tail) - tail);
+  const std::string tailLine = paragraph("<p>Tail above f = ");
+  ASSERT_FALSE(tailLine.empty());
   EXPECT_NE(tailLine.find("alpha = "), std::string::npos) << tailLine;
   EXPECT_NE(tailLine.find("&plusmn;"), std::string::npos) << tailLine;
   EXPECT_EQ(tailLine.find("+-"), std::string::npos) << tailLine;
