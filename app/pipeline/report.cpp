@@ -462,9 +462,14 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
            "weight</th><th>KS</th></tr>\n";
       for (auto& s : fl.scores) {
         std::string params;
+        // BE's mu at its bound 0- has no error: say where it is rather than print the last digits of a
+        // number that only says "0".
+        const bool muAtBound = s.law == stats::ForceLawKind::BoseEinstein && fl.boseEinstein.ml.atBoundary;
         for (auto& q : s.estimates)
-          params +=
-              (params.empty() ? "" : ", ") + htmlText(q.name) + " = " + valueWithErrorHtml(q.value, q.error);
+          params += (params.empty() ? "" : ", ") + htmlText(q.name) + " = " +
+                    (muAtBound && q.name.rfind("mu", 0) == 0 && std::isnan(q.error)
+                         ? std::string("0&minus; (at bound)")
+                         : valueWithErrorHtml(q.value, q.error));
         h += "<tr><td class=l>" + htmlText(stats::displayName(s.law)) + "</td><td>" +
              std::to_string(s.parameters) + "</td><td class=l>" + (s.ok ? params : htmlText(s.message)) +
              "</td><td>" + brief(s.logLikelihood) + "</td><td>" + brief(s.aicc) + "</td><td>" +

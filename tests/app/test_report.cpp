@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <regex>
 #include <set>
 
 #include "app_test_support.h"
@@ -442,7 +443,11 @@ TEST(Findings, ThePaperPresetsVerdictsHoldOnOneSamplePerPressure) {
     EXPECT_GE(r2flat, r2) << p;  // no weighting beats the unweighted fit's R^2
     EXPECT_GT(r2, r2mb) << p;
   }
-  const std::string v = section(readFile(d / "report.html"), "<h2>Verdict", "<h2>");
+  const std::string html = readFile(d / "report.html");
+  const std::string v = section(html, "<h2>Verdict", "<h2>");
   EXPECT_NE(v.find("is reached at none of them"), std::string::npos) << v;
+  // The force-law tables: BE's mu~ at its bound reads as such, not as the last digits of a zero.
+  EXPECT_NE(html.find("mu~ = 0&minus; (at bound)"), std::string::npos);
+  EXPECT_FALSE(std::regex_search(html, std::regex("mu~ = -[0-9.]+e-")));  // e.g. "mu~ = -2.07004e-10"
   EXPECT_NE(v.find("not borne out at any of the 8"), std::string::npos) << v;
 }
