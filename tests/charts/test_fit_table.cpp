@@ -3,6 +3,7 @@
 
 #include <QApplication>
 #include <QHeaderView>
+#include <QRegularExpression>
 #include <cmath>
 
 #include "charts/chart_style.h"
@@ -189,6 +190,26 @@ TEST(FitTable, ForceLawComparisonWithTheTailApart) {
   EXPECT_LT(t.rowHeight(0), 2 * oneLine);
   // The clipboard's header names the weight in full.
   EXPECT_TRUE(t.toTsv().contains("\tAkaike weight\t"));
+}
+
+TEST(FitTable, ForceLawBoseEinsteinAtItsBoundSaysSo) {
+  // Forces of BE energies with mu = 0: the force-law fit of BE runs to mu~ -> 0-, and its mu~ and mu, which
+  // have no error there, say that they sit at the bound (they read as bare numbers like -1.8e-10).
+  const double kn = 1e4;
+  const stats::BoseEinsteinEnergy law(5.0, 0.0);
+  std::vector<double> e;
+  for (int i = 0; i < 5000; ++i) e.push_back(law.quantile((i + 0.5) / 5000.0));
+  stats::ForceLawOptions o;
+  o.kn = kn;
+  const auto cmp = stats::compareForceLaws(stats::forcesFromEnergies(e, kn), o);
+  ASSERT_TRUE(cmp.ok);
+  ASSERT_TRUE(cmp.boseEinstein.ml.atBoundary) << cmp.boseEinstein.message;
+  FitTable t;
+  t.setForceLawComparison(cmp);
+  const QString be = t.cellText(0, FitTable::Parameters);
+  EXPECT_TRUE(be.contains(QRegularExpression("mu~ = [^,]* \\(at the bound 0-\\)"))) << be.toStdString();
+  EXPECT_TRUE(be.contains(QRegularExpression(", mu = [^,]* \\(at the bound 0-\\)"))) << be.toStdString();
+  EXPECT_FALSE(t.cellText(2, FitTable::Parameters).contains("bound"));  // Radjai has no such remark
 }
 
 TEST(FitTable, BoseEinsteinAtItsBoundShowsTheOneSidedLimit) {

@@ -129,7 +129,13 @@ std::vector<FitTableRow> fitTableRows(const stats::ForceLawComparison& compariso
     FitTableRow r;
     r.model = stats::displayName(s.law);
     r.ok = s.ok;
-    for (const auto& e : s.estimates) r.parameters.push_back({e.name, e.value, e.error, {}});
+    // BE's mu~ (and mu) at the bound 0- carry no error: the remark says where they are.
+    const bool atBound = s.law == stats::ForceLawKind::BoseEinstein && comparison.boseEinstein.ml.atBoundary;
+    for (const auto& e : s.estimates)
+      r.parameters.push_back({e.name, e.value, e.error,
+                              atBound && e.name.rfind("mu", 0) == 0 && std::isnan(e.error)
+                                  ? std::string("at the bound 0-")
+                                  : std::string()});
     r.logLikelihood = s.logLikelihood;
     r.aicc = s.aicc;
     r.deltaAicc = s.deltaAicc;
