@@ -6,6 +6,7 @@
 
 #include "elaston/stats/distributions.h"
 #include "elaston/stats/histogram.h"
+#include "elaston/stats/polylog.h"
 #include "pipeline/files.h"
 #include "statefile/state_file.h"
 
@@ -412,6 +413,7 @@ std::vector<NamedFigure> studyFigures(const Experiment& e, const StudyAnalysis& 
     f.spec.title = "Fitted beta against the work W = p (V(p1) - V(p))";
     f.spec.xLabel = "W";
     f.spec.yLabel = "beta (BE, maximum likelihood)";
+    f.spec.yScale = AxisScale::Log;  // beta spans decades: on a linear axis all but the first points sit on 0
     f.spec.width = w;
     f.spec.height = h;
     FigureSeries pooled{"pooled per pressure", FigureSeries::Style::Points, {}, {}, {}, kBe};
@@ -433,13 +435,16 @@ std::vector<NamedFigure> studyFigures(const Experiment& e, const StudyAnalysis& 
     f.spec.series.push_back(pooled);
     v.push_back(f);
   }
-  // <E> against 1/beta with the straight-line fit.
+  // <E> against 1/beta on logarithmic axes (the pressures span decades of both): the power law fitted to
+  // the logarithms, and BE's own relation at mu = 0-, <E> = 0.770 / beta, for reference.
   {
     NamedFigure f;
     f.name = "energy_vs_inverse_beta";
     f.spec.title = "Mean elaston energy against 1/beta";
     f.spec.xLabel = "1 / beta";
     f.spec.yLabel = "<E>";
+    f.spec.xScale = AxisScale::Log;
+    f.spec.yScale = AxisScale::Log;
     f.spec.width = w;
     f.spec.height = h;
     FigureSeries pts{"pooled per pressure", FigureSeries::Style::Points, {}, {}, {}, kData};
@@ -449,22 +454,34 @@ std::vector<NamedFigure> studyFigures(const Experiment& e, const StudyAnalysis& 
         pts.y.push_back(p.pooled.meanEnergy);
       }
     f.spec.series.push_back(pts);
-    const auto& L = a.ensemble.meanEnergyVsInverseBeta;
-    if (L.ok && !pts.x.empty()) {
+    const auto& L = a.ensemble.logMeanEnergyVsLogInverseBeta;
+    if (!pts.x.empty()) {
       const auto [mn, mx] = std::minmax_element(pts.x.begin(), pts.x.end());
-      const std::string slope = withError(L.slope, L.slopeError);
-      FigureSeries line{"fit: <E> = " + (slope.front() == '(' ? slope : "(" + slope + ")") + " / beta + " +
-                            withError(L.intercept, L.interceptError),
-                        FigureSeries::Style::Line,
-                        {},
-                        {},
-                        {},
-                        kBe};
-      for (double x : {*mn * 0.95, *mx * 1.05}) {
-        line.x.push_back(x);
-        line.y.push_back(L.intercept + L.slope * x);
+      const double lo = *mn / 1.5, hi = *mx * 1.5;
+      if (L.ok) {
+        const std::string s = withError(L.slope, L.slopeError);
+        FigureSeries line{"fit: <E> = " + figureNumber(std::exp(L.intercept)) + " (1/beta)^" +
+                              (s.front() == '(' ? s : "(" + s + ")"),
+                          FigureSeries::Style::Line,
+                          {},
+                          {},
+                          {},
+                          kBe};
+        for (double x : {lo, hi}) {
+          line.x.push_back(x);
+          line.y.push_back(std::exp(L.intercept + L.slope * std::log(x)));
+        }
+        f.spec.series.push_back(line);
       }
-      f.spec.series.push_back(line);
+      // BE at mu = 0-: <E> beta = (3/2) zeta(5/2) / zeta(3/2) (the second line is drawn dashed).
+      const double be0 = 1.5 * stats::polylogNegExp(2.5, 0.0) / stats::polylogNegExp(1.5, 0.0);
+      FigureSeries ref{"BE at mu = 0: <E> = " + figureNumber(be0) + " / beta",
+                       FigureSeries::Style::Line,
+                       {lo, hi},
+                       {be0 * lo, be0 * hi},
+                       {},
+                       kMb};
+      f.spec.series.push_back(ref);
     }
     v.push_back(f);
   }

@@ -522,17 +522,42 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
          term(valueWithErrorHtml(L.intercept, L.interceptError)) + ", R<sup>2</sup> " + r2Clause(L.rSquared) +
          ". Under BE the slope is (3/2) Li<sub>5/2</sub>(z)/Li<sub>3/2</sub>(z): 0.770 at mu = 0&minus;, 1.5 "
          "in "
-         "the MB limit, and constant only if beta mu is.</p>\n";
+         "the MB limit, and constant only if beta mu is.";
+  if (L.ok) {
+    // A straight line through points that span decades is ruled by the largest: the product <E> beta at
+    // each pressure, and the slope on logarithmic axes, say whether <E> is proportional to 1/beta.
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (const auto& p : P)
+      if (std::isfinite(p.pooledEnergyTimesBeta))
+        lo = std::min(lo, p.pooledEnergyTimesBeta), hi = std::max(hi, p.pooledEnergyTimesBeta);
+    if (lo <= hi)
+      h += " That line is ruled by the largest energies. Pressure by pressure, &lt;E&gt; beta " +
+           (lo == hi ? "= " + significant(lo, 3)
+                     : "runs from " + significant(lo, 3) + " to " + significant(hi, 3)) +
+           " (the table)";
+    const auto& G = a.ensemble.logMeanEnergyVsLogInverseBeta;
+    if (lo <= hi && G.ok)
+      h += ", and on logarithmic axes &lt;E&gt; &prop; (1/beta)<sup>s</sup> with s = " +
+           valueWithErrorHtml(G.slope, G.slopeError) + " (1 if &lt;E&gt; is proportional to 1/beta)";
+    if (lo <= hi) h += ".";
+  }
+  h += "</p>\n";
   h += "<table><tr><th>p</th><th>W</th><th>&lt;V&gt;</th><th>beta (pooled ML)</th><th>beta spread over "
        "samples "
-       "(std)</th><th>&lt;E&gt; (all contacts pooled)</th><th>samples with mu at 0&minus;</th></tr>\n";
+       "(std)</th><th>&lt;E&gt; (all contacts pooled)</th><th>&lt;E&gt; beta (pooled; over "
+       "samples)</th><th>samples "
+       "with mu at 0&minus;</th></tr>\n";
   for (const auto& p : P)
     h += "<tr><td>" + figureNumber(p.pressure) + "</td><td>" + brief(p.work) + "</td><td>" +
          brief(p.meanVolume) + "</td><td>" +
          valueWithErrorHtml(p.pooled.ml.boseEinstein.beta, p.pooled.ml.boseEinstein.betaError) + "</td><td>" +
          (std::isfinite(p.beta.std) ? brief(p.beta.std) : "&ndash;") + "</td><td>" +
-         brief(p.pooled.meanEnergy) + "</td><td>" + std::to_string(p.samplesMuAtBoundary) + " / " +
-         std::to_string(p.samples) + "</td></tr>\n";
+         brief(p.pooled.meanEnergy) + "</td><td>" +
+         (std::isfinite(p.pooledEnergyTimesBeta) ? significant(p.pooledEnergyTimesBeta, 4) : "&ndash;") +
+         (p.energyTimesBeta.n > 1 ? "; " + valueWithErrorHtml(p.energyTimesBeta.mean, p.energyTimesBeta.sem)
+                                  : std::string()) +
+         "</td><td>" + std::to_string(p.samplesMuAtBoundary) + " / " + std::to_string(p.samples) +
+         "</td></tr>\n";
   h += "</table>\n";
 
   // Figures

@@ -116,7 +116,7 @@ EnsembleAnalysis analyseEnsemble(std::span<const EnsembleSample> samples, const 
     double vsum = 0.0, psum = 0.0;
     std::vector<double> poolE, poolF;
     bool allForces = true;
-    std::vector<double> betas, mus, means, betasMB;
+    std::vector<double> betas, mus, means, betasMB, products;
     for (std::size_t idx : g) {
       const EnsembleSample& s = samples[idx];
       psum += s.pressure;
@@ -135,6 +135,7 @@ EnsembleAnalysis analyseEnsemble(std::span<const EnsembleSample> samples, const 
         mus.push_back(be.mu);
         means.push_back(a.meanEnergy);
         betasMB.push_back(a.ml.maxwellBoltzmann.beta);
+        products.push_back(a.meanEnergy * be.beta);
         pa.samplesMuAtBoundary += be.atBoundary ? 1 : 0;
         pa.samplesDegenerateToMB += be.degenerateToMB ? 1 : 0;
         sampleX.push_back(1.0 / be.beta);
@@ -148,15 +149,17 @@ EnsembleAnalysis analyseEnsemble(std::span<const EnsembleSample> samples, const 
     pa.mu = spreadOf(mus);
     pa.meanEnergy = spreadOf(means);
     pa.betaMaxwellBoltzmann = spreadOf(betasMB);
+    pa.energyTimesBeta = spreadOf(products);
     if (!allForces) poolF.clear();  // derive all pooled forces from energies rather than mixing sources
     pa.pooled = analyse(std::move(poolE), std::move(poolF), options);
     pa.pooled.pressure = pa.pressure;
     pa.pooled.volume = pa.meanVolume;
+    if (pa.pooled.ok) pa.pooledEnergyTimesBeta = pa.pooled.meanEnergy * pa.pooled.ml.boseEinstein.beta;
     out.pressures.push_back(std::move(pa));
   }
   out.firstPressure = out.pressures.front().pressure;
   const double v0 = out.pressures.front().meanVolume;
-  std::vector<double> px, py;
+  std::vector<double> px, py, lx, ly;
   for (PressureAnalysis& pa : out.pressures) {
     pa.work = pa.pressure * (v0 - pa.meanVolume);
     out.work.push_back(pa.work);
@@ -167,6 +170,10 @@ EnsembleAnalysis analyseEnsemble(std::span<const EnsembleSample> samples, const 
     if (ok) {
       px.push_back(1.0 / pa.pooled.ml.boseEinstein.beta);
       py.push_back(pa.pooled.meanEnergy);
+      if (pa.pooled.meanEnergy > 0.0) {
+        lx.push_back(std::log(px.back()));
+        ly.push_back(std::log(py.back()));
+      }
     }
   }
   auto regress = [](const std::vector<double>& x, const std::vector<double>& y, const char* what) {
@@ -182,6 +189,7 @@ EnsembleAnalysis analyseEnsemble(std::span<const EnsembleSample> samples, const 
   };
   out.meanEnergyVsInverseBeta = regress(px, py, "per pressure");
   out.meanEnergyVsInverseBetaSamples = regress(sampleX, sampleY, "per sample");
+  out.logMeanEnergyVsLogInverseBeta = regress(lx, ly, "per pressure, logarithms");
   out.message = std::to_string(samples.size()) + " samples at " + std::to_string(out.pressures.size()) +
                 " pressures; first pressure " + detail::fmt(out.firstPressure);
   return out;

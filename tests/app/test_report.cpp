@@ -318,13 +318,32 @@ TEST(Report, EnsembleTableGivesThePooledMeanEnergy) {
   EXPECT_NE(table.find("<td>" + brief(p.pooled.meanEnergy) + "</td>"), std::string::npos) << table;
   EXPECT_EQ(table.find(brief(p.meanEnergy.mean)), std::string::npos) << table;
   EXPECT_NE(table.find("pooled"), std::string::npos) << table;
-  // The figure of <E> against 1/beta uses the same value.
-  for (const auto& f : studyFigures(e, a))
+  // The product <E> beta, pooled, beside it; the line is said to be ruled by the largest energies.
+  EXPECT_NE(table.find("&lt;E&gt; beta (pooled"), std::string::npos) << table;
+  char product[32];
+  std::snprintf(product, sizeof product, "%.4g", p.pooled.meanEnergy * p.pooled.ml.boseEinstein.beta);
+  EXPECT_NE(table.find(std::string("<td>") + product), std::string::npos) << product << "\n" << table;
+  // The figure of <E> against 1/beta uses the same value, on logarithmic axes, with BE's own relation at
+  // mu = 0- (<E> = 0.770 / beta) drawn for reference; beta against W has a logarithmic beta axis.
+  int checked = 0;
+  for (const auto& f : studyFigures(e, a)) {
     if (f.name == "energy_vs_inverse_beta") {
+      ++checked;
       ASSERT_FALSE(f.spec.series.empty());
       ASSERT_FALSE(f.spec.series[0].y.empty());
       EXPECT_EQ(f.spec.series[0].y[0], p.pooled.meanEnergy);
+      EXPECT_EQ(f.spec.xScale, AxisScale::Log);
+      EXPECT_EQ(f.spec.yScale, AxisScale::Log);
+      const auto& ref = f.spec.series.back();
+      ASSERT_EQ(ref.x.size(), 2u);
+      for (std::size_t k = 0; k < 2; ++k) EXPECT_NEAR(ref.y[k] / ref.x[k], 0.7703, 1e-4);
     }
+    if (f.name == "beta_vs_work") {
+      ++checked;
+      EXPECT_EQ(f.spec.yScale, AxisScale::Log);
+    }
+  }
+  EXPECT_EQ(checked, 2);
   // A line fit that is close to perfect but not perfect does not read "R^2 = 1".
   StudyAnalysis b = a;
   b.ensemble.meanEnergyVsInverseBeta.ok = true;
@@ -446,6 +465,10 @@ TEST(Findings, ThePaperPresetsVerdictsHoldOnOneSamplePerPressure) {
   const std::string html = readFile(d / "report.html");
   const std::string v = section(html, "<h2>Verdict", "<h2>");
   EXPECT_NE(v.find("is reached at none of them"), std::string::npos) << v;
+  // The ensemble: the product <E> beta pressure by pressure, and the slope on logarithmic axes.
+  const std::string ens = section(html, "<h2>Ensemble", "<table");
+  EXPECT_NE(ens.find("Pressure by pressure, &lt;E&gt; beta runs from 0.7"), std::string::npos) << ens;
+  EXPECT_NE(ens.find("(1/beta)<sup>s</sup> with s = "), std::string::npos) << ens;
   // The force-law tables: BE's mu~ at its bound reads as such, not as the last digits of a zero.
   EXPECT_NE(html.find("mu~ = 0&minus; (at bound)"), std::string::npos);
   EXPECT_FALSE(std::regex_search(html, std::regex("mu~ = -[0-9.]+e-")));  // e.g. "mu~ = -2.07004e-10"

@@ -73,6 +73,18 @@ TEST(Ensemble, GroupsSpreadsWorkAndTheMeanEnergyLine) {
   EXPECT_EQ(a.meanEnergyVsInverseBetaSamples.n, 20u);
   EXPECT_NEAR(a.meanEnergyVsInverseBetaSamples.slope, k,
               4.0 * a.meanEnergyVsInverseBetaSamples.slopeError + 0.01);
+  // The same law at every pressure: <E> beta is k at each one (pooled, and over the samples), and on
+  // logarithmic axes <E> is proportional to 1/beta (slope 1) across the decade the pressures span.
+  for (const auto& pa : a.pressures) {
+    EXPECT_NEAR(pa.pooledEnergyTimesBeta, k, 0.02 * k) << pa.pressure;
+    EXPECT_EQ(pa.energyTimesBeta.n, 5u);
+    EXPECT_NEAR(pa.energyTimesBeta.mean, k, 4.0 * pa.energyTimesBeta.sem + 0.005) << pa.pressure;
+  }
+  const auto& logLine = a.logMeanEnergyVsLogInverseBeta;
+  ASSERT_TRUE(logLine.ok) << logLine.message;
+  EXPECT_EQ(logLine.n, 4u);
+  EXPECT_NEAR(logLine.slope, 1.0, 4.0 * logLine.slopeError + 0.01);
+  EXPECT_NEAR(std::exp(logLine.intercept), k, 0.03 * k);
 }
 
 TEST(Ensemble, SmallSamplesAreFlaggedNotFatalAndZeroEnergiesAreDropped) {

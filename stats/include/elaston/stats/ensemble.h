@@ -81,6 +81,10 @@ struct PressureAnalysis {
   std::vector<SampleAnalysis> perSample;
   SampleAnalysis pooled;  ///< all contacts of the pressure together (index and sampleId unused)
   Spread beta, mu, meanEnergy, betaMaxwellBoltzmann;  ///< across ok samples (BE ML beta, finite mu)
+  /// <E> beta over the ok samples: the law's shape at this pressure, whatever its scale (BE: (3/2)
+  /// Li_{5/2}(z)/Li_{3/2}(z), 0.770 at mu = 0-, 1.5 in the MB limit).
+  Spread energyTimesBeta;
+  double pooledEnergyTimesBeta = std::numeric_limits<double>::quiet_NaN();  ///< pooled <E> times pooled beta
   std::size_t samplesMuAtBoundary = 0;
   std::size_t samplesDegenerateToMB = 0;
 };
@@ -94,6 +98,9 @@ struct EnsembleAnalysis {
   LinearRegression meanEnergyVsInverseBeta;
   /// The same with one point per ok sample.
   LinearRegression meanEnergyVsInverseBetaSamples;
+  /// ln <E> against ln(1/beta), one point per pressure: slope 1 when <E> is proportional to 1/beta over the
+  /// decades the pressures span (the straight line above is ruled by the largest energies).
+  LinearRegression logMeanEnergyVsLogInverseBeta;
   std::string message;
 };
 
