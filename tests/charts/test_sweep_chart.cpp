@@ -92,12 +92,16 @@ TEST(SweepChart, AppendsPointsAsSamplesFinish) {
   ASSERT_TRUE(w.line().ok);
   EXPECT_NEAR(w.line().slope, 0.77, 1e-12);
   EXPECT_NEAR(w.line().intercept, 0.02, 1e-12);
-  // The fitted line spans the points and lies on <E> = 0.02 + 0.77 x.
+  // The fitted line spans the points and lies on <E> = 0.02 + 0.77 x, sampled densely: the panels have
+  // logarithmic axes (beta; <E> and 1/beta), on which a straight line is a curve.
+  EXPECT_EQ(w.chart(Panel::BetaVsWork)->yScale(), pipeline::AxisScale::Log);
+  EXPECT_EQ(w.chart(Panel::EnergyVsInverseBeta)->xScale(), pipeline::AxisScale::Log);
+  EXPECT_EQ(w.chart(Panel::EnergyVsInverseBeta)->yScale(), pipeline::AxisScale::Log);
   QXYSeries* line = w.chart(Panel::EnergyVsInverseBeta)->xySeries(1);
-  ASSERT_EQ(line->count(), 2);
+  ASSERT_GT(line->count(), 20);
   EXPECT_LT(line->at(0).x(), 1.0 / 4.5);
-  EXPECT_GT(line->at(1).x(), 1.0 / 2.0);
-  for (int i = 0; i < 2; ++i) EXPECT_NEAR(line->at(i).y(), 0.02 + 0.77 * line->at(i).x(), 1e-12);
+  EXPECT_GT(line->at(line->count() - 1).x(), 1.0 / 2.0);
+  for (int i = 0; i < line->count(); ++i) EXPECT_NEAR(line->at(i).y(), 0.02 + 0.77 * line->at(i).x(), 1e-12);
   EXPECT_NE(w.chart(Panel::EnergyVsInverseBeta)->figureSpec().series[1].name.find("slope 0.77"),
             std::string::npos);
 

@@ -62,8 +62,13 @@ SweepChart::SweepChart(QWidget* parent) : QWidget(parent) {
   energyChart_ = new FigureChart;
   for (FigureChart* c : {betaChart_, energyChart_}) c->setMetricsScale(0.8);
 
-  betaChart_->setSpec(panelSpec(kBetaTitle, "W", "β", false));
-  energyChart_->setSpec(panelSpec(kEnergyTitle, "1/β", "<E>", true));
+  // A sweep spans decades of beta and <E>: on linear axes all but the lowest pressures sit on zero.
+  pipeline::FigureSpec betaSpec = panelSpec(kBetaTitle, "W", "β", false);
+  betaSpec.yScale = pipeline::AxisScale::Log;
+  pipeline::FigureSpec energySpec = panelSpec(kEnergyTitle, "1/β", "<E>", true);
+  energySpec.xScale = energySpec.yScale = pipeline::AxisScale::Log;
+  betaChart_->setSpec(betaSpec);
+  energyChart_->setSpec(energySpec);
 
   betaView_ = makeView(betaChart_, this);
   energyView_ = makeView(energyChart_, this);
@@ -181,10 +186,19 @@ void SweepChart::updateLineSeries() {
     }
   }
   if (line_.ok && std::isfinite(line_.slope) && std::isfinite(line_.intercept) && lo < hi) {
-    const double pad = 0.04 * (hi - lo);
-    const double a = lo - pad, b = hi + pad;
-    energyChart_->setSeriesData(1, {a, b},
-                                {line_.intercept + line_.slope * a, line_.intercept + line_.slope * b});
+    // The straight line on logarithmic axes is a curve: sampled at log-spaced points, where it is > 0.
+    const double a = lo / 1.1, b = hi * 1.1;
+    std::vector<double> x, y;
+    constexpr int kSamples = 48;
+    for (int i = 0; i <= kSamples; ++i) {
+      const double xi = a * std::pow(b / a, static_cast<double>(i) / kSamples);
+      const double yi = line_.intercept + line_.slope * xi;
+      if (yi > 0.0) {
+        x.push_back(xi);
+        y.push_back(yi);
+      }
+    }
+    energyChart_->setSeriesData(1, std::move(x), std::move(y));
     energyChart_->setSeriesName(
         1, "fit: slope " + formatValueError(line_.slope, line_.slopeError).toStdString());
   } else {
