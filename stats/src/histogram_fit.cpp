@@ -299,7 +299,8 @@ HistogramFit fitHistogramAmplitude(const Histogram& histogram, ModelKind model, 
     }
   }
   fit.amplitude = a;
-  fit.chi2 = detail::weightedChi2(prob, fit.amplitude, s);
+  // With model weights, the deviance as for fitHistogram (the amplitude above is its minimum too).
+  fit.chi2 = fitChi2(prob, options.weights == HistogramWeights::Model && a > 0.0, fit.amplitude, s);
   fit.chi2PerDof = fit.chi2 / static_cast<double>(fit.dof);
   fit.errorScale = std::sqrt(fit.chi2PerDof);
   fit.covariance.setConstant(kNaN);

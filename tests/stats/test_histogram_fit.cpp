@@ -88,6 +88,21 @@ TEST(HistogramFit, LettersTwoStepProcedureOnBoseEinsteinData) {
   EXPECT_NEAR(be.energyFit.amplitude, 1.0, 3 * be.energyFit.amplitudeError + 2e-3);
   EXPECT_GT(be.energyFit.rSquared, 0.999);  // the letter's "R^2 = 0.999"
   EXPECT_NEAR(be.energyFit.chi2PerDof, 1.0, 0.3);
+  // With model weights chi2 is the Poisson deviance 2 sum (m - n + n ln(n/m)) of the merged bins, in both
+  // steps; computed here from the counts.
+  auto deviance = [](const es::Histogram& h, const auto& law, double a) {
+    double d = 0.0;
+    for (const auto& b : h.mergedToMinCount(5).bins(true)) {
+      const double m = a * static_cast<double>(h.total()) * (law.sf(b.lo) - law.sf(b.hi));
+      const double n = static_cast<double>(b.count);
+      d += 2.0 * (m - n + n * std::log(n / m));
+    }
+    return d;
+  };
+  const es::BoseEinsteinEnergy fitted(be.forceFit.beta, be.forceFit.mu);
+  EXPECT_NEAR(be.energyFit.chi2, deviance(he, fitted, be.energyFit.amplitude), 1e-6 * be.energyFit.chi2);
+  EXPECT_NEAR(be.forceFit.chi2, deviance(hf, es::BoseEinsteinForce(fitted, kn), be.forceFit.amplitude),
+              1e-6 * be.forceFit.chi2);
   // MB fitted the same way: chi2/dof shows the misfit that R^2 hides.
   const auto mb = es::fitLetterProcedure(hf, he, es::ModelKind::MaxwellBoltzmann, kn);
   ASSERT_TRUE(mb.forceFit.ok && mb.energyFit.ok);
