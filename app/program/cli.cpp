@@ -28,6 +28,16 @@ namespace elaston::cli {
 using namespace elaston::pipeline;
 
 namespace {
+// mu as the console summary gives it: at its bound 0-, where the fit's own value only says "0", the bound
+// and the one-sided 95% limit; otherwise with its error.
+std::string muSummary(const stats::BoseEinsteinMlFit& be) {
+  if (!be.atBoundary) return withError(be.mu, be.muError);
+  if (!std::isfinite(be.muLowerLimit95)) return "0- (at its bound)";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2g", be.muLowerLimit95);
+  return std::string("0- (at its bound; > ") + b + " at 95%)";
+}
+
 std::atomic<bool> g_cancel{false};
 std::atomic<int> g_signals{0};
 
@@ -366,8 +376,7 @@ int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::o
   const auto& be = c.fits.ml.boseEinstein;
   out << c.fits.contacts << " contacts"
       << (wallsLeft ? " (" + std::to_string(wallsLeft) + " wall contacts left out)" : "")
-      << ": BE beta = " << withError(be.beta, be.betaError)
-      << ", mu = " << (be.atBoundary ? brief(be.mu) + " (at its bound 0-)" : withError(be.mu, be.muError))
+      << ": BE beta = " << withError(be.beta, be.betaError) << ", mu = " << muSummary(be)
       << "; preferred energy law by AICc: " << stats::displayName(c.fits.ml.bestByAicc) << "\n"
       << "wrote " << outDir << "/fits.csv, analysis.json, report.html\n";
   return 0;
@@ -448,8 +457,7 @@ int finishStudy(const Experiment& e, const std::string& dir, const SweepResult& 
       continue;
     }
     out << "  p = " << std::setw(8) << figureNumber(p.pressure)
-        << ": beta = " << withError(be.beta, be.betaError)
-        << ", mu = " << (be.atBoundary ? brief(be.mu) + " (at its bound 0-)" : withError(be.mu, be.muError))
+        << ": beta = " << withError(be.beta, be.betaError) << ", mu = " << muSummary(be)
         << ", <E> = " << brief(p.pooled.meanEnergy)
         << ", preferred energy law: " << stats::displayName(p.pooled.ml.bestByAicc) << "\n";
   }

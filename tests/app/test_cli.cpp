@@ -62,6 +62,13 @@ TEST(Cli, QuickPresetWritesEveryOutput) {
   TempDir d("quick");
   const Result r = run("run --preset quick --out " + d.path + " --jobs 2", true);
   ASSERT_EQ(r.status, 0) << r.output;
+  // The summary per pressure: at each of the quick preset's three pressures mu runs to its bound, and the
+  // line gives the bound and the 95% limit (it read "mu = -1.22852e-09 (at its bound 0-)").
+  std::size_t bound = 0;
+  for (auto at = r.output.find("mu = 0- (at its bound; > -"); at != std::string::npos;
+       at = r.output.find("mu = 0- (at its bound; > -", at + 1))
+    ++bound;
+  EXPECT_EQ(bound, 3u) << r.output;
   for (const char* f : {"experiment.json", "summary.csv", "fits.csv", "report.html"})
     EXPECT_TRUE(fileExists(d / f)) << f;
   const CsvTable summary = parseCsv(readFile(d / "summary.csv"), "summary.csv");
