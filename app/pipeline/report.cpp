@@ -76,13 +76,14 @@ std::string significant(double x, int digits) {
   std::snprintf(b, sizeof b, "%.*g", digits, x);
   return b;
 }
-std::string r2Text(double x) {
-  return rSquaredHtml(x);
-}
 // "= 0.9358", or "&gt; 0.9999".
 std::string r2Clause(double x) {
-  const std::string t = r2Text(x);
+  const std::string t = rSquaredHtml(x);
   return t.rfind("&gt;", 0) == 0 ? t : "= " + t;
+}
+// "= 0.9358" for one value, "from 0.9221 to 0.9815" for a range.
+std::string r2Range(double lo, double hi) {
+  return lo == hi ? "= " + rSquaredHtml(lo) : "from " + rSquaredHtml(lo) + " to " + rSquaredHtml(hi);
 }
 
 // A count of pressures after "at": "none" for 0, so that "at 0" is not read as a pressure.
@@ -146,13 +147,12 @@ std::string letterProcedureHtml(const StudyAnalysis& a, const std::vector<std::s
       t += "usable at " + std::to_string(L.ok) + " of " + plural(n, "pressure") +
            " (R<sup>2</sup> not finite)";
     else
-      t += "R<sup>2</sup> " +
-           (L.lo == L.hi ? "= " + r2Text(L.lo) : "from " + r2Text(L.lo) + " to " + r2Text(L.hi)) + " (" +
-           std::to_string(L.ok) + " of " + plural(n, "pressure") + ")";
+      t += "R<sup>2</sup> " + r2Range(L.lo, L.hi) + " (" + std::to_string(L.ok) + " of " +
+           plural(n, "pressure") + ")";
     std::vector<std::string> why;
     if (!L.undetermined.empty()) {
       std::string r2;
-      for (double r : L.undeterminedR2) r2 += (r2.empty() ? "" : ", ") + r2Text(r);
+      for (double r : L.undeterminedR2) r2 += (r2.empty() ? "" : ", ") + rSquaredHtml(r);
       why.push_back("at " + pressureList(L.undetermined) +
                     " it converged but its parameters are not determined (an error not finite, or above 10 "
                     "times its value; R<sup>2</sup> " +
@@ -198,14 +198,11 @@ std::string letterProcedureHtml(const StudyAnalysis& a, const std::vector<std::s
     }
   }
   if (beU.ok && beU.lo <= beU.hi) {
-    auto range = [](const Law& L) {
-      return L.lo == L.hi ? "= " + r2Text(L.lo) : "from " + r2Text(L.lo) + " to " + r2Text(L.hi);
-    };
     h += " With every bin weighing the same (unweighted least squares, the fit that maximises "
          "R<sup>2</sup>; rows <code>letter_histogram_unweighted</code> in fits.csv), BE reaches "
          "R<sup>2</sup> " +
-         range(beU) + " (" + std::to_string(beU.ok) + " of " + plural(n, "pressure") + ")";
-    if (mbU.ok && mbU.lo <= mbU.hi) h += ", MB " + range(mbU);
+         r2Range(beU.lo, beU.hi) + " (" + std::to_string(beU.ok) + " of " + plural(n, "pressure") + ")";
+    if (mbU.ok && mbU.lo <= mbU.hi) h += ", MB " + r2Range(mbU.lo, mbU.hi);
     h += ": the letter's R<sup>2</sup> = 0.999 is reached at " +
          (reaches == 0 ? "none" : std::to_string(reaches)) + " of them.";
     if (compared)
@@ -408,9 +405,9 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
   // R^2 of a least-squares fit: its value when usable; a converged fit with undetermined parameters keeps
   // its R^2 with that said; a fit that failed or was not run, why.
   auto r2Cell = [](const stats::HistogramFit& f) -> std::string {
-    if (f.ok) return r2Text(f.rSquared);
+    if (f.ok) return rSquaredHtml(f.rSquared);
     if (f.message.empty()) return "not run";
-    if (std::isfinite(f.rSquared)) return r2Text(f.rSquared) + " (parameters not determined)";
+    if (std::isfinite(f.rSquared)) return rSquaredHtml(f.rSquared) + " (parameters not determined)";
     return "did not converge";
   };
   for (const auto& p : P) {
