@@ -1,6 +1,7 @@
 #include "pipeline/report.h"
 
 #include <QDateTime>
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -354,6 +355,81 @@ std::string compareWithLetter(double ours, double oursError, double letter, doub
   return b;
 }
 
+namespace {
+// "0.5815 &plusmn; 0.0023": a mean and the spread of the samples about it, both to the place of the
+// spread's second significant digit (a single sample: the value to 4 significant digits).
+std::string meanAndSpreadHtml(const std::vector<double>& x) {
+  if (x.empty()) return "&ndash;";
+  double m = 0;
+  for (double v : x) m += v;
+  m /= static_cast<double>(x.size());
+  if (x.size() == 1) return significant(m, 4);
+  double ss = 0;
+  for (double v : x) ss += (v - m) * (v - m);
+  const double sd = std::sqrt(ss / static_cast<double>(x.size() - 1));
+  return sd > 0 ? valueWithErrorHtml(m, sd) : significant(m, 4);
+}
+}  // namespace
+
+// The samples pressure by pressure: how many reached static equilibrium, and the packings they give
+// (means over the converged samples, &plusmn; their standard deviation, not an error of the mean).
+std::string samplesTableHtml(const SweepResult& sweep, const StudyAnalysis& a) {
+  std::map<int, std::vector<const SampleRecord*>> used, all;
+  std::map<int, double> pressure;
+  for (const auto& r : sweep.records) {
+    all[r.task.pressureIndex].push_back(&r);
+    pressure[r.task.pressureIndex] = r.task.pressure;
+  }
+  for (auto* r : a.used) used[r->task.pressureIndex].push_back(r);
+  if (all.empty()) return "";
+  std::string h =
+      "<p>Pressure by pressure, over the samples at static equilibrium: mean &plusmn; the standard deviation "
+      "of the samples. Contacts per sphere count sphere-sphere contacts over all spheres; the non-rattlers' "
+      "count (the load-bearing spheres: the largest set in which each has at least 4 contacts, 2 with "
+      "friction) includes "
+      "their wall contacts. One row per sample is in <code>summary.csv</code>.</p>\n"
+      "<table><tr><th>p</th><th>at equilibrium</th><th>spheres</th><th>packing fraction</th>"
+      "<th>contacts per sphere</th><th>contacts per non-rattler</th><th>rattlers (% of spheres)</th>"
+      "<th>steps, median (range)</th><th>wall seconds per sample</th></tr>\n";
+  for (const auto& [k, runs] : all) {
+    const auto& u = used[k];
+    std::vector<double> phi, z, zn, ratt, sph, sec;
+    std::vector<std::int64_t> steps;
+    for (auto* r : u) {
+      phi.push_back(r->packingFraction);
+      z.push_back(r->coordination);
+      zn.push_back(r->coordinationNonRattler);
+      sph.push_back(static_cast<double>(r->spheres));
+      ratt.push_back(
+          r->spheres > 0 ? 100.0 * static_cast<double>(r->rattlers) / static_cast<double>(r->spheres) : 0.0);
+      sec.push_back(r->wallSeconds);
+      steps.push_back(r->steps);
+    }
+    std::string stepText = "&ndash;", secText = "&ndash;", sphText = "&ndash;";
+    if (!steps.empty()) {
+      std::sort(steps.begin(), steps.end());
+      const std::size_t n = steps.size();
+      const double med = n % 2 ? static_cast<double>(steps[n / 2])
+                               : 0.5 * static_cast<double>(steps[n / 2 - 1] + steps[n / 2]);
+      stepText = brief(med) + (n > 1 ? " (" + std::to_string(steps.front()) + "&ndash;" +
+                                           std::to_string(steps.back()) + ")"
+                                     : std::string());
+      double ts = 0, ns = 0;
+      for (double t : sec) ts += t;
+      for (double v : sph) ns += v;
+      char b[32];
+      std::snprintf(b, sizeof b, "%.2f", ts / static_cast<double>(n));
+      secText = b;
+      sphText = brief(std::round(ns / static_cast<double>(n)));
+    }
+    h += "<tr><td>" + figureNumber(pressure[k]) + "</td><td>" + std::to_string(u.size()) + " of " +
+         std::to_string(runs.size()) + "</td><td>" + sphText + "</td><td>" + meanAndSpreadHtml(phi) +
+         "</td><td>" + meanAndSpreadHtml(z) + "</td><td>" + meanAndSpreadHtml(zn) + "</td><td>" +
+         meanAndSpreadHtml(ratt) + "</td><td>" + stepText + "</td><td>" + secText + "</td></tr>\n";
+  }
+  return h + "</table>\n";
+}
+
 std::string reportHtml(const Experiment& e, const SweepResult& sweep, const StudyAnalysis& a,
                        const std::vector<NamedFigure>& figures, const std::vector<std::string>& extraImages,
                        const std::vector<std::string>& notes, const std::string& speedErrorCsv) {
@@ -598,12 +674,7 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
           "<li>" + htmlText(r->task.id) + ": " + htmlText(r->status) + " " + htmlText(r->message) + "</li>\n";
     h += "</ul>\n";
   }
-  double phi = 0, z = 0;
-  for (auto* r : a.used) phi += r->packingFraction, z += r->coordination;
-  if (!a.used.empty())
-    h += "<p>Mean packing fraction " + brief(phi / static_cast<double>(a.used.size())) +
-         ", mean contacts per sphere " + brief(z / static_cast<double>(a.used.size())) +
-         " (sphere-sphere, rattlers included).</p>\n";
+  h += samplesTableHtml(sweep, a);
   for (auto& n : notes) h += "<p>Note: " + htmlText(n) + "</p>\n";
   for (auto& n : sweep.errors) h += "<p>Error: " + htmlText(n) + "</p>\n";
   h += "</body></html>\n";

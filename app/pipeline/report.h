@@ -21,6 +21,11 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
                        const std::vector<NamedFigure>& figures, const std::vector<std::string>& extraImages,
                        const std::vector<std::string>& notes, const std::string& speedErrorCsv);
 
+/// The "Samples" table: per pressure of the sweep, how many samples reached static equilibrium (of those
+/// run) and, over those, packing fraction, contacts per sphere, contacts per non-rattler, rattlers, steps
+/// and wall time (mean &plusmn; the samples' standard deviation). Empty without records.
+std::string samplesTableHtml(const SweepResult& sweep, const StudyAnalysis& a);
+
 /// Whether a pressure has a usable fit: the unbinned maximum-likelihood fits of its pooled energies ran
 /// (stats::SampleAnalysis::ok of the pool). Only such pressures enter the verdict's counts.
 bool pressureFitted(const stats::PressureAnalysis& p);

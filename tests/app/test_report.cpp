@@ -353,6 +353,59 @@ TEST(Report, EnsembleTableGivesThePooledMeanEnergy) {
   EXPECT_EQ(line.find("R<sup>2</sup> = 1"), std::string::npos) << line;
 }
 
+TEST(Report, SamplesTableGivesEachPressuresPackingsOverItsConvergedSamples) {
+  const Experiment e = experiment();
+  // Pressure 10: two converged samples; pressure 20: one converged and one that hit the step limit, whose
+  // numbers must not enter the row.
+  std::vector<SampleRecord> records{sample(0, 0, 10.0, beEnergies(5, -0.05, 500, 7)),
+                                    sample(0, 1, 10.0, beEnergies(5, -0.05, 500, 8)),
+                                    sample(1, 0, 20.0, beEnergies(2.5, -0.05, 500, 9)),
+                                    sample(1, 1, 20.0, beEnergies(2.5, -0.05, 500, 10))};
+  const double phi[4] = {0.58, 0.59, 0.60, 0.99}, zn[4] = {6.1, 6.3, 6.5, 9.9};
+  const std::int64_t steps[4] = {1000, 3000, 500, 7};
+  for (int k = 0; k < 4; ++k) {
+    records[k].packingFraction = phi[k];
+    records[k].coordination = zn[k] - 0.5;
+    records[k].coordinationNonRattler = zn[k];
+    records[k].rattlers = 5 * (k + 1);
+    records[k].steps = steps[k];
+    records[k].wallSeconds = 0.25 * (k + 1);
+  }
+  records[3].status = "step_limit";
+  records[3].converged = false;
+  const StudyAnalysis a = analyseStudy(e, records);
+  ASSERT_EQ(a.used.size(), 3u);
+  SweepResult s;
+  s.records = records;
+  const std::string table = samplesTableHtml(s, a);
+  const std::string html = report(e, records, a);
+  EXPECT_NE(html.find(table), std::string::npos);
+  EXPECT_EQ(html.find("Mean packing fraction"), std::string::npos)
+      << "one mean over all pressures says nothing";
+  const std::string row10 = section(table, "<tr><td>10</td>", "</tr>");
+  const std::string row20 = section(table, "<tr><td>20</td>", "</tr>");
+  ASSERT_FALSE(row10.empty()) << table;
+  ASSERT_FALSE(row20.empty()) << table;
+  // Mean and standard deviation of two samples: 0.585 +- 0.00707, 6.2 +- 0.141; rattlers 5% and 10%.
+  EXPECT_NE(row10.find("<td>2 of 2</td>"), std::string::npos) << row10;
+  EXPECT_NE(row10.find("<td>" + valueWithErrorHtml(0.585, std::sqrt(0.00005)) + "</td>"), std::string::npos)
+      << row10;
+  EXPECT_NE(row10.find("<td>" + valueWithErrorHtml(6.2, std::sqrt(0.02)) + "</td>"), std::string::npos)
+      << row10;
+  EXPECT_NE(row10.find("<td>" + valueWithErrorHtml(7.5, std::sqrt(12.5)) + "</td>"), std::string::npos)
+      << row10;
+  EXPECT_NE(row10.find("<td>2000 (1000&ndash;3000)</td>"), std::string::npos) << row10;
+  EXPECT_NE(row10.find("<td>0.38</td>"), std::string::npos) << row10;  // (0.25 + 0.5) / 2, to 2 decimals
+  // One converged sample of two: its own values, no spread, no range; the step-limit run is left out.
+  EXPECT_NE(row20.find("<td>1 of 2</td>"), std::string::npos) << row20;
+  EXPECT_NE(row20.find("<td>0.6</td>"), std::string::npos) << row20;
+  EXPECT_NE(row20.find("<td>6.5</td>"), std::string::npos) << row20;
+  EXPECT_NE(row20.find("<td>500</td>"), std::string::npos) << row20;
+  EXPECT_EQ(row20.find("0.99"), std::string::npos) << row20;
+  EXPECT_EQ(row20.find("9.9"), std::string::npos) << row20;
+  EXPECT_EQ(samplesTableHtml(SweepResult{}, a), "");
+}
+
 TEST(Report, EveryFigureHasItsOwnTitleAndOneSampleIsSingular) {
   const Experiment e = experiment();
   const std::vector<SampleRecord> records{sample(0, 0, 10.0, beEnergies(5, -0.05, 1500, 9))};
