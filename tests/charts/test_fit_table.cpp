@@ -194,7 +194,8 @@ TEST(FitTable, ForceLawComparisonWithTheTailApart) {
 
 TEST(FitTable, ForceLawBoseEinsteinAtItsBoundSaysSo) {
   // Forces of BE energies with mu = 0: the force-law fit of BE runs to mu~ -> 0-, and its mu~ and mu, which
-  // have no error there, say that they sit at the bound (they read as bare numbers like -1.8e-10).
+  // have no error there, read "0−" and say that they sit at the bound (they read as bare numbers like
+  // -1.8e-10, the optimiser's digits, not the data's).
   const double kn = 1e4;
   const stats::BoseEinsteinEnergy law(5.0, 0.0);
   std::vector<double> e;
@@ -207,8 +208,10 @@ TEST(FitTable, ForceLawBoseEinsteinAtItsBoundSaysSo) {
   FitTable t;
   t.setForceLawComparison(cmp);
   const QString be = t.cellText(0, FitTable::Parameters);
-  EXPECT_TRUE(be.contains(QRegularExpression("mu~ = [^,]* \\(at the bound 0-\\)"))) << be.toStdString();
-  EXPECT_TRUE(be.contains(QRegularExpression(", mu = [^,]* \\(at the bound 0-\\)"))) << be.toStdString();
+  EXPECT_TRUE(be.contains("mu~ = 0− (at its bound)")) << be.toStdString();
+  EXPECT_TRUE(be.contains(", mu = 0− (at its bound)")) << be.toStdString();
+  EXPECT_FALSE(be.contains("10⁻")) << be.toStdString();  // no digits of a zero
+  EXPECT_TRUE(be.contains(QRegularExpression("^beta~ = [0-9.]+ ± [0-9.]+, mu~"))) << be.toStdString();
   EXPECT_FALSE(t.cellText(2, FitTable::Parameters).contains("bound"));  // Radjai has no such remark
 }
 
@@ -235,8 +238,7 @@ TEST(FitTable, BoseEinsteinAtItsBoundShowsTheOneSidedLimit) {
   t.setModelComparison(cmp);
   ASSERT_EQ(t.rowCount(), 2);
   EXPECT_EQ(t.cellText(0, FitTable::Parameters),
-            "beta = 5.020 ± 0.050, mu = " + charts::formatNumber(-1e-9, 4) +
-                " (at the bound 0-; mu > -0.0311 at 95%)");
+            "beta = 5.020 ± 0.050, mu = 0− (at its bound; > -0.0311 at 95%)");
   EXPECT_EQ(t.cellText(1, FitTable::Parameters), "beta = 7.100 ± 0.040");
   // Degenerate to MB without a limit: the remark alone.
   cmp.boseEinstein.atBoundary = false;

@@ -23,11 +23,11 @@ std::string joinNotes(const std::string& first, const std::string& second) {
   return a + "\n" + b;
 }
 
-/// "at the bound 0-; mu > -0.031 at 95%" (the limit left out when the fit gave none).
+/// "at its bound; > -0.031 at 95%" (the limit left out when the fit gave none).
 std::string boundRemark(const char* bound, const char* relation, double limit) {
   std::string s = bound;
   if (std::isfinite(limit))
-    s += std::string("; mu ") + relation + " " + formatNumber(limit, 3).toStdString() + " at 95%";
+    s += std::string("; ") + relation + " " + formatNumber(limit, 3).toStdString() + " at 95%";
   return s;
 }
 
@@ -46,6 +46,7 @@ QString formatWeight(double w) {
 
 QString formatParameterValue(const FitParameter& p) {
   const double v = p.value;
+  if (p.atBound) return QStringLiteral("0−");
   if (std::isfinite(v) && !(p.error > 0.0) && std::abs(v) < 1e9 && v == std::round(v) &&
       std::abs(v) >= 10.0) {
     return QString::number(static_cast<long long>(v));  // counts (n_tail)
@@ -86,7 +87,8 @@ std::vector<FitTableRow> fitTableRows(const stats::ModelComparison& comparison,
         const auto& f = comparison.boseEinstein;
         r.parameters.push_back({"beta", f.beta, f.betaError, {}});
         if (f.atBoundary) {
-          r.parameters.push_back({"mu", f.mu, kNan, boundRemark("at the bound 0-", ">", f.muLowerLimit95)});
+          r.parameters.push_back(
+              {"mu", f.mu, kNan, boundRemark("at its bound", ">", f.muLowerLimit95), true});
         } else if (f.degenerateToMB) {
           r.parameters.push_back({"mu", f.mu, kNan, boundRemark("MB limit", "<", f.muUpperLimit95)});
         } else {
@@ -129,13 +131,13 @@ std::vector<FitTableRow> fitTableRows(const stats::ForceLawComparison& compariso
     FitTableRow r;
     r.model = stats::displayName(s.law);
     r.ok = s.ok;
-    // BE's mu~ (and mu) at the bound 0- carry no error: the remark says where they are.
+    // BE's mu~ (and mu) at the bound 0- carry no error: they read "0−" and the remark says why.
     const bool atBound = s.law == stats::ForceLawKind::BoseEinstein && comparison.boseEinstein.ml.atBoundary;
-    for (const auto& e : s.estimates)
-      r.parameters.push_back({e.name, e.value, e.error,
-                              atBound && e.name.rfind("mu", 0) == 0 && std::isnan(e.error)
-                                  ? std::string("at the bound 0-")
-                                  : std::string()});
+    for (const auto& e : s.estimates) {
+      const bool here = atBound && e.name.rfind("mu", 0) == 0 && std::isnan(e.error);
+      r.parameters.push_back(
+          {e.name, e.value, e.error, here ? std::string("at its bound") : std::string(), here});
+    }
     r.logLikelihood = s.logLikelihood;
     r.aicc = s.aicc;
     r.deltaAicc = s.deltaAicc;

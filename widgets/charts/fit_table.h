@@ -13,12 +13,15 @@
 namespace elaston::charts {
 
 /// One parameter of a row: "name = value ± error", plus a remark in parentheses when given
-/// ("mu = 0 (at the bound 0-; > -0.031 at 95%)"). error NaN: the value alone.
+/// ("mu = 0− (at its bound; > -0.031 at 95%)"). error NaN: the value alone.
 struct FitParameter {
   std::string name;
   double value = std::numeric_limits<double>::quiet_NaN();
   double error = std::numeric_limits<double>::quiet_NaN();
   std::string remark;
+  /// At BE's bound mu = 0-: the value shows as "0−" (its digits, ~1e-10, are the optimiser's, not the
+  /// data's; fits.csv keeps them), and the remark says where it is.
+  bool atBound = false;
 };
 
 /// Plain data of one row. Criteria that do not apply are NaN and show as "—".
