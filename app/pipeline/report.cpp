@@ -3,6 +3,7 @@
 #include <QDateTime>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "pipeline/files.h"
@@ -342,17 +343,53 @@ std::string verdictHtml(const StudyAnalysis& a) {
   return h;
 }
 
-std::string compareWithLetter(double ours, double oursError, double letter, double letterError) {
-  if (!std::isfinite(ours)) return "not available (the fit did not converge)";
-  if (!std::isfinite(oursError) || oursError > std::fabs(ours))
-    return "uninformative: our error (" + brief(oursError) + ") exceeds the value";
-  const double s =
-      std::sqrt((std::isfinite(oursError) ? oursError * oursError : 0.0) + letterError * letterError);
-  const double z = (ours - letter) / s;
-  char b[160];
-  std::snprintf(b, sizeof b, "%+.1f combined standard errors from the letter (%s)", z,
-                std::fabs(z) < 2 ? "consistent" : (std::fabs(z) < 5 ? "in tension" : "disagrees"));
-  return b;
+namespace {
+// A ratio to 3 significant digits, whole numbers from 100 up (1876, not 1.88e+03).
+std::string ratioText(double r) {
+  if (!std::isfinite(r)) return brief(r);
+  if (std::fabs(r) >= 100) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.0f", r);
+    return b;
+  }
+  return significant(r, 3);
+}
+}  // namespace
+
+double letterBetaPressure(const StudyAnalysis& a) {
+  std::vector<std::pair<double, double>> pb;  // (p, beta of the letter's procedure), usable fits only
+  for (const auto& p : a.ensemble.pressures) {
+    const auto& L = p.pooled.letterBe.forceFit;
+    if (L.ok && L.beta > 0 && p.pressure > 0) pb.emplace_back(p.pressure, L.beta);
+  }
+  std::sort(pb.begin(), pb.end());
+  const double target = std::log(LetterValues::beta);
+  for (std::size_t k = 0; k + 1 < pb.size(); ++k) {
+    const double b0 = std::log(pb[k].second), b1 = std::log(pb[k + 1].second);
+    if ((b0 - target) * (b1 - target) > 0 || b0 == b1) continue;
+    const double u = (target - b0) / (b1 - b0);
+    return std::exp(std::log(pb[k].first) + u * (std::log(pb[k + 1].first) - std::log(pb[k].first)));
+  }
+  for (const auto& [p, b] : pb)
+    if (b == LetterValues::beta) return p;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string letterPressureHtml(const StudyAnalysis& a) {
+  const double p = letterBetaPressure(a);
+  if (std::isfinite(p))
+    return "here at p &asymp; " + significant(p, 2) +
+           " (interpolated on logarithmic axes between the two pressures whose beta brackets 5.13), the "
+           "pressure the letter's figure would correspond to in our units.";
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& q : a.ensemble.pressures)
+    if (q.pooled.letterBe.forceFit.ok) {
+      lo = std::min(lo, q.pooled.letterBe.forceFit.beta);
+      hi = std::max(hi, q.pooled.letterBe.forceFit.beta);
+    }
+  if (lo > hi) return "no pressure of this run has a usable least-squares fit to place it.";
+  return "our betas run from " + significant(lo, 3) + " to " + significant(hi, 3) +
+         ", so no pressure of this run corresponds to the letter's 5.13.";
 }
 
 namespace {
@@ -474,10 +511,10 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
   h += "<table><tr><th>p</th><th>samples</th><th>contacts</th><th>beta (letter's procedure)</th>"
        "<th>mu (letter's procedure)</th><th>R<sup>2</sup> (BE)</th><th>R<sup>2</sup> (MB)</th><th>beta "
        "(ML)</th><th>mu (ML)</th>"
-       "<th class=l>preferred energy law (AICc)</th><th class=l>beta against the letter's 5.13</th></tr>\n";
+       "<th class=l>preferred energy law (AICc)</th><th>beta / 5.13 (letter's procedure)</th></tr>\n";
   h += "<tr><td>letter</td><td>8</td><td>&ndash;</td><td>5.13 &plusmn; 0.12</td><td>&minus;0.0056 &plusmn; "
        "0.0009</td><td>0.999</td><td>&ndash;</td><td>&ndash;</td><td>&ndash;</td><td class=l>BE "
-       "(claimed)</td><td></td></tr>\n";
+       "(claimed)</td><td>1</td></tr>\n";
   // R^2 of a least-squares fit: its value when usable; a converged fit with undetermined parameters keeps
   // its R^2 with that said; a fit that failed or was not run, why.
   auto r2Cell = [](const stats::HistogramFit& f) -> std::string {
@@ -502,17 +539,17 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
          (L.ok ? valueWithErrorHtml(L.beta, L.betaError) : "&ndash;") + "</td><td>" + muLetter + "</td><td>" +
          r2Cell(L) + "</td><td>" + r2Cell(p.pooled.letterMb.forceFit) + "</td><td>" +
          (ml ? valueWithErrorHtml(b.beta, b.betaError) : "&ndash;") + "</td><td>" + muMl +
-         "</td><td class=l>" + (ml ? stats::displayName(p.pooled.ml.bestByAicc) : "&ndash;") +
-         "</td><td class=l>" +
-         (L.ok ? compareWithLetter(L.beta, L.betaError, LetterValues::beta, LetterValues::betaError)
-               : "not available (no usable fit)") +
-         "</td></tr>\n";
+         "</td><td class=l>" + (ml ? stats::displayName(p.pooled.ml.bestByAicc) : "&ndash;") + "</td><td>" +
+         (L.ok ? ratioText(L.beta / LetterValues::beta) : "&ndash;") + "</td></tr>\n";
   }
   h += "</table>\n";
-  h +=
-      "<p>beta scales with the pressure (beta ~ 1/&lt;E&gt;), so a single beta can only be compared at the "
-      "letter's (unstated) pressure. mu is the sharper test: the letter's mu &lt; 0 with a small error would "
-      "mean the BE law is preferred over its mu &rarr; 0&minus; limit.</p>\n";
+  h += "<p>beta scales with the pressure (beta ~ 1/&lt;E&gt;), so our beta equals the letter's at one "
+       "pressure "
+       "whatever the law: " +
+       letterPressureHtml(a) +
+       " A beta compared at any other pressure compares pressures, not laws. mu is the test: the letter's "
+       "mu &lt; 0 with a small error would mean the BE law is preferred over its mu &rarr; 0&minus; "
+       "limit.</p>\n";
 
   // Verdicts
   h += "<h2>Model comparison</h2>\n";

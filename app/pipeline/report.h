@@ -51,7 +51,11 @@ std::string rSquaredHtml(double r2);
 /// replicas resolve; "not computed (why)" when the test did not run.
 std::string bootstrapPHtml(const stats::GoodnessOfFitTest& t);
 
-/// In plain words: how far our value is from the letter's, in combined standard errors.
-std::string compareWithLetter(double ours, double oursError, double letter, double letterError);
+/// The pressure at which the least-squares beta of the letter's procedure equals the letter's 5.13,
+/// interpolated linearly in (ln p, ln beta) between the two adjacent fitted pressures that bracket it
+/// (beta falls with p); NaN when no pair of usable fits brackets it.
+double letterBetaPressure(const StudyAnalysis& a);
+/// That pressure in words for the report ("here at p &asymp; 56 (...)"), or why there is none.
+std::string letterPressureHtml(const StudyAnalysis& a);
 
 }  // namespace elaston::pipeline

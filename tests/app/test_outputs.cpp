@@ -113,11 +113,28 @@ TEST(Outputs, FitsCsvHasEveryModelWithFiniteParameters) {
     EXPECT_TRUE(seen.count(k)) << k;
 }
 
-TEST(Outputs, LetterComparisonInCombinedErrors) {
-  EXPECT_NE(compareWithLetter(5.13, 0.12, 5.13, 0.12).find("+0.0"), std::string::npos);
-  EXPECT_NE(compareWithLetter(5.13 + 10 * 0.17, 0.12, 5.13, 0.12).find("disagrees"), std::string::npos);
-  EXPECT_NE(compareWithLetter(5.13 + 3 * 0.17, 0.12, 5.13, 0.12).find("tension"), std::string::npos);
-  // A fit whose error exceeds its value says nothing, however close the value.
-  EXPECT_NE(compareWithLetter(5.2, 1e6, 5.13, 0.12).find("uninformative"), std::string::npos);
-  EXPECT_NE(compareWithLetter(std::nan(""), 0.1, 5.13, 0.12).find("not available"), std::string::npos);
+TEST(Outputs, TheLettersBetaIsPlacedAtThePressureWhereOursEqualsIt) {
+  // beta = 5.13 (p / 50)^-1.7 exactly: interpolation on log axes gives back p = 50, whatever the order of
+  // the pressures and with an unusable fit (ok = 0, beta far off) between them left out.
+  auto at = [](double p, double beta, bool ok) {
+    stats::PressureAnalysis q;
+    q.pressure = p;
+    q.pooled.letterBe.forceFit.ok = ok;
+    q.pooled.letterBe.forceFit.beta = beta;
+    return q;
+  };
+  auto law = [](double p) { return 5.13 * std::pow(p / 50.0, -1.7); };
+  StudyAnalysis a;
+  a.ensemble.pressures = {at(150, law(150), true), at(20, law(20), true), at(45, 1e4, false),
+                          at(60, law(60), true)};
+  EXPECT_NEAR(letterBetaPressure(a), 50.0, 1e-9);
+  EXPECT_NE(letterPressureHtml(a).find("p &asymp; 50 "), std::string::npos) << letterPressureHtml(a);
+  // Not bracketed: every beta above the letter's (all pressures too low) gives no pressure, and says why.
+  a.ensemble.pressures = {at(1, law(1), true), at(10, law(10), true)};
+  EXPECT_TRUE(std::isnan(letterBetaPressure(a)));
+  EXPECT_NE(letterPressureHtml(a).find("no pressure of this run corresponds"), std::string::npos)
+      << letterPressureHtml(a);
+  a.ensemble.pressures = {at(1, law(1), false)};
+  EXPECT_NE(letterPressureHtml(a).find("no pressure of this run has a usable least-squares fit"),
+            std::string::npos);
 }

@@ -406,6 +406,35 @@ TEST(Report, SamplesTableGivesEachPressuresPackingsOverItsConvergedSamples) {
   EXPECT_EQ(samplesTableHtml(SweepResult{}, a), "");
 }
 
+TEST(Report, TheLettersBetaIsComparedAsARatioAndPlacedAtAPressure) {
+  // BE contacts with beta 8 at p = 10 and 2.5 at p = 20: the letter's procedure brackets 5.13, so the
+  // report names the pressure where our beta equals it and gives each row's ratio, with no verdict per
+  // pressure (a beta at another pressure compares pressures, not laws).
+  const Experiment e = experiment();
+  const std::vector<SampleRecord> records{sample(0, 0, 10.0, beEnergies(8, -0.01, 3000, 7)),
+                                          sample(1, 0, 20.0, beEnergies(2.5, -0.01, 3000, 8))};
+  const StudyAnalysis a = analyseStudy(e, records);
+  const std::string html = report(e, records, a);
+  const std::string table = section(html, "<h2>Our numbers", "</table>");
+  ASSERT_FALSE(table.empty());
+  EXPECT_EQ(html.find("combined standard errors"), std::string::npos);
+  for (const auto& p : a.ensemble.pressures) {
+    const auto& L = p.pooled.letterBe.forceFit;
+    ASSERT_TRUE(L.ok) << L.message;
+    char ratio[32];
+    std::snprintf(ratio, sizeof ratio, "%.3g", L.beta / 5.13);
+    const std::string row = section(table, "<tr><td>" + figureNumber(p.pressure) + "</td>", "</tr>");
+    const std::string last = std::string("<td>") + ratio + "</td>";  // the last column
+    ASSERT_GE(row.size(), last.size()) << row;
+    EXPECT_EQ(row.substr(row.size() - last.size()), last) << row;
+  }
+  const double p = letterBetaPressure(a);
+  ASSERT_TRUE(p > 10 && p < 20) << p;
+  char at[64];
+  std::snprintf(at, sizeof at, "at p &asymp; %.2g ", p);
+  EXPECT_NE(html.find(at), std::string::npos) << at;
+}
+
 TEST(Report, EveryFigureHasItsOwnTitleAndOneSampleIsSingular) {
   const Experiment e = experiment();
   const std::vector<SampleRecord> records{sample(0, 0, 10.0, beEnergies(5, -0.05, 1500, 9))};
