@@ -162,7 +162,7 @@ TEST(FigureRenderer, LogAxisSeriesWithAZeroIsStillDrawn) {
 TEST(FigureRenderer, SvgParsesWithTheSizeAndViewBox) {
   OutDir out;
   pipeline::FigureSpec spec = diagonalSpec(640, 480);
-  spec.xLabel = "E/<E>";  // must be escaped, not taken for markup
+  spec.xLabel = "E/<E>";      // must be escaped, not taken for markup
   spec.title = "<E> & beta";  // the title as well: it is also the SVG's <title> element
   const std::string svg = out.file("diagonal.svg");
   charts::QtChartsFigureRenderer().write(spec, out.file("diagonal_640.png"), svg);
@@ -307,4 +307,35 @@ TEST(FigureRenderer, ExponentLabelsAreTypesetWithSuperscripts) {
   EXPECT_NE(text.find(">10</text>"), std::string::npos);
   EXPECT_NE(text.find(">−6</text>"), std::string::npos);
   EXPECT_NE(text.find(">−8</text>"), std::string::npos);
+}
+
+TEST(FigureRenderer, AnAxisOfManyDecadesLabelsEveryFewDecadesAndElidesNone) {
+  // Energies from 1e-13 to 10 (the paper study at p = 1 and 100 on one figure): one label per decade
+  // left QtCharts too little room per label, and it drew "1e+00" and "1e+01" as "1e...".
+  OutDir out;
+  pipeline::FigureSpec spec;
+  spec.xLabel = "E";
+  spec.yLabel = "P(E)";
+  spec.width = 1000;
+  spec.height = 700;
+  spec.xScale = pipeline::AxisScale::Log;
+  spec.yScale = pipeline::AxisScale::Log;
+  pipeline::FigureSeries s;
+  s.name = "contacts";
+  for (int i = 0; i <= 140; ++i) {
+    s.x.push_back(1e-13 * std::pow(10.0, 0.1 * i));  // 1e-13 .. 10
+    s.y.push_back(1e9 * std::pow(10.0, -0.09 * i));  // 1e9 .. ~1e-4
+  }
+  spec.series = {s};
+  const std::string svg = out.file("decades.svg");
+  charts::QtChartsFigureRenderer().write(spec, out.file("decades.png"), svg);
+  const std::string text = readAll(svg);
+  EXPECT_EQ(text.find("..."), std::string::npos) << "an elided label";
+  EXPECT_EQ(text.find("\u2026"), std::string::npos) << "an elided label";
+  EXPECT_EQ(text.find(">1e"), std::string::npos) << "a label left in printf form";
+  // Every other decade on both axes: 10^-12 ... 10^0 on x, 10^-4 ... 10^8 on y, in superscripts.
+  for (const char* e : {">−12</text>", ">−6</text>", ">0</text>", ">8</text>"})
+    EXPECT_NE(text.find(e), std::string::npos) << e;
+  for (const char* e : {">−11</text>", ">−3</text>", ">7</text>"})
+    EXPECT_EQ(text.find(e), std::string::npos) << e << " (an odd decade: one label per decade)";
 }

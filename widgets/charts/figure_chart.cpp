@@ -361,9 +361,13 @@ void FigureChart::updateRanges() {
       // the ends outwards by a relative 1e-9 (invisible).
       l *= 1.0 - 1e-9;
       h *= 1.0 + 1e-9;
+      // One label per decade while they fit (about `target` of them); beyond that every 2nd, 3rd ...
+      // decade (base 10^k), so that "1e+00" is not elided to "1e..." by QtCharts on a 15-decade axis.
       // Minor ticks at 2..9 of each decade when there are few decades.
       const double decades = std::log10(h / l);
-      a->setMinorTickCount(decades <= 6.0 ? 8 : 0);
+      const int stride = std::max(1, static_cast<int>(std::ceil(decades / (target + 1) - 1e-9)));
+      a->setBase(std::pow(10.0, stride));
+      a->setMinorTickCount(stride == 1 && decades <= 6.0 ? 8 : 0);
       a->setRange(l, h);
       return;
     }
