@@ -265,8 +265,12 @@ Laws lawsOf(const stats::ModelComparison& ml) {
     L.beta = b.beta;
     L.betaError = b.betaError;
     L.mu = b.mu;
-    L.beLabel = "BE fit: beta = " + withError(b.beta, b.betaError) + ", mu = " + figureNumber(b.mu) +
-                (b.atBoundary ? " (at bound 0-)" : "");
+    // At the bound mu = 0- the fit's digits (~1e-15) are the optimiser's, not the data's: "0-", as the
+    // report, the console and the window say it; inside, mu with its error.
+    L.beLabel = "BE fit: beta = " + withError(b.beta, b.betaError) + ", mu = " +
+                (b.atBoundary                                ? std::string("0- (at its bound)")
+                 : std::isfinite(b.muError) && b.muError > 0 ? withError(b.mu, b.muError)
+                                                             : figureNumber(b.mu));
   }
   if (ml.maxwellBoltzmann.ok) {
     L.mbOk = true;

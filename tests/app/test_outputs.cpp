@@ -90,6 +90,35 @@ TEST(Outputs, FiguresOfContactsWithZeroForcesAreDrawnWithoutThem) {
   EXPECT_EQ(t.rows.size(), points);
 }
 
+TEST(Outputs, TheBeLegendGivesMuWithItsErrorOrAtItsBoundAsZero) {
+  // Inside its range (beta 5, mu -0.05) mu is given with its error; at the bound (energies drawn at
+  // mu = 0) as "0-", not as the optimiser's digits of a zero (-1.25e-15 on the paper study).
+  const double kn = 1e4;
+  auto legendOf = [&](const std::vector<double>& e, const std::vector<double>& f) {
+    const ContactAnalysis c = analyseContacts(e, f, kn, 0, 1);
+    for (const auto& fig : contactFigures(c, 800, 600, ""))
+      if (fig.name == "energy_loglog" && fig.spec.series.size() > 1)
+        return std::make_pair(c, fig.spec.series[1].name);
+    return std::make_pair(c, std::string());
+  };
+  std::vector<double> e, f;
+  draw(e, f, kn, 4000);
+  const auto [inside, insideLabel] = legendOf(e, f);
+  ASSERT_FALSE(inside.fits.ml.boseEinstein.atBoundary);
+  const auto& b = inside.fits.ml.boseEinstein;
+  EXPECT_NE(insideLabel.find("mu = " + withError(b.mu, b.muError)), std::string::npos) << insideLabel;
+  const stats::BoseEinsteinEnergy atZero(5.0, 0.0);
+  std::vector<double> e0, f0;
+  for (int i = 0; i < 4000; ++i) {
+    e0.push_back(atZero.quantile((i + 0.5) / 4000.0));
+    f0.push_back(std::sqrt(2 * kn * e0.back()));
+  }
+  const auto [bound, boundLabel] = legendOf(e0, f0);
+  ASSERT_TRUE(bound.fits.ml.boseEinstein.atBoundary);
+  EXPECT_NE(boundLabel.find("mu = 0- (at its bound)"), std::string::npos) << boundLabel;
+  EXPECT_EQ(boundLabel.find("e-"), std::string::npos) << boundLabel;
+}
+
 TEST(Outputs, FitsCsvHasEveryModelWithFiniteParameters) {
   std::vector<double> e, f;
   draw(e, f, 1e4, 3000);
