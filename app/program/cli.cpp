@@ -458,7 +458,7 @@ int finishStudy(const Experiment& e, const std::string& dir, const SweepResult& 
     }
     out << "  p = " << std::setw(8) << figureNumber(p.pressure)
         << ": beta = " << withError(be.beta, be.betaError) << ", mu = " << muSummary(be)
-        << ", <E> = " << brief(p.pooled.meanEnergy)
+        << ", <E> = " << figureNumber(p.pooled.meanEnergy)
         << ", preferred energy law: " << stats::displayName(p.pooled.ml.bestByAicc) << "\n";
   }
   out << "wrote " << dir << "/" << (e.outputs.report ? "report.html, " : "") << "summary.csv, fits.csv\n";
