@@ -223,6 +223,14 @@ Observables Simulation::observables() const {
     }
     o.rattlers = nr;
     o.coordinationNonRattler = N > nr ? static_cast<double>(sumc) / static_cast<double>(N - nr) : 0;
+    for (const auto& c : elast)
+      if (!rattler[c.a] && (c.b < 0 || !rattler[c.b])) ++o.nonRattlerContacts;
+    const WallMode mode = s_.config.walls.mode;
+    if (!frictional() && mode != WallMode::None && N > nr) {
+      const double dof = 3.0 * static_cast<double>(N - nr) + (mode == WallMode::StressControlled ? 3.0 : 0.0);
+      o.excessCoordination =
+          2.0 * (static_cast<double>(o.nonRattlerContacts) - dof) / static_cast<double>(N - nr);
+    }
     for (std::int64_t i = 0; i < N; ++i)
       if (rattler[s_.id[i]]) {
         o.kineticRattlers += 0.5 * norm2(s_.v[i]) / s_.invMass[i];

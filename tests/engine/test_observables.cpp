@@ -99,6 +99,9 @@ TEST(HandBuiltRow, ObservablesAreTheAnswersWorkedOutByHand) {
   EXPECT_DOUBLE_EQ(o.coordination, 4.0 / 3.0);
   EXPECT_EQ(o.rattlers, 0);
   EXPECT_DOUBLE_EQ(o.coordinationNonRattler, 4.0);
+  // Isostaticity with fixed walls: 10 constraints on 3 x 3 degrees of freedom, one more than needed.
+  EXPECT_EQ(o.nonRattlerContacts, 10);
+  EXPECT_DOUBLE_EQ(o.excessCoordination, 2.0 * (10 - 9) / 3.0);
   EXPECT_NEAR(o.meanContactForce, F, tol * F);
   EXPECT_NEAR(o.unbalancedForce, std::sqrt(2.0), 1e-12);
   EXPECT_NEAR(o.energy.elasticNormal, 10 * 0.5 * kn * Row::delta * Row::delta, tol * F);
@@ -115,6 +118,14 @@ TEST(HandBuiltRow, ObservablesAreTheAnswersWorkedOutByHand) {
   EXPECT_EQ(l.rattlers, 3);
   EXPECT_EQ(l.coordinationNonRattler, 0.0);
   EXPECT_DOUBLE_EQ(l.coordination, 4.0 / 3.0);
+  EXPECT_EQ(l.nonRattlerContacts, 0);
+  EXPECT_TRUE(std::isnan(l.excessCoordination)) << "no rigid network, no isostatic count";
+  // With friction the isostatic count is not sharp (it lies between d + 1 and 2d): not given.
+  SimulationConfig rough = cfg;
+  rough.material.mu = 0.5;
+  Simulation frictional(Row::sample(), rough);
+  EXPECT_EQ(frictional.observables().nonRattlerContacts, 10);
+  EXPECT_TRUE(std::isnan(frictional.observables().excessCoordination));
 }
 
 class RelaxedLetterSample : public ::testing::Test {
@@ -179,6 +190,31 @@ TEST_F(RelaxedLetterSample, RattlersAndCountsRecomputedFromElastons) {
   EXPECT_EQ(nr, o.rattlers);
   EXPECT_NEAR(o.coordinationNonRattler,
               static_cast<double>(sum) / static_cast<double>(static_cast<std::int64_t>(N) - nr), 1e-12);
+}
+
+// Proves: the excess coordination counts the rigid network's constraints against its degrees of freedom:
+// contacts between non-rattlers (walls included), recomputed from the elastons, against 3 per
+// non-rattler plus 3 for the stress-controlled walls (6 translations, less the 3 of the whole). And the
+// physics: a packing at static equilibrium under pressure is rigid, so it has at least as many
+// constraints as degrees of freedom (excess >= 0); a relaxation that stopped on a floppy, still-moving
+// network would fail this.
+TEST_F(RelaxedLetterSample, ExcessCoordinationCountsTheRigidNetworkAndIsNotNegative) {
+  const Observables& o = result_->final;
+  const auto el = sim_->elastons();
+  const auto N = static_cast<std::size_t>(o.spheres);
+  std::vector<int> count;
+  const auto rattler = rattlersOf(el, N, count);
+  std::int64_t nr = 0, constraints = 0;
+  for (std::size_t i = 0; i < N; ++i) nr += rattler[i];
+  for (const auto& e : el)
+    if (!rattler[static_cast<std::size_t>(e.a)] && (e.b < 0 || !rattler[static_cast<std::size_t>(e.b)]))
+      ++constraints;
+  EXPECT_EQ(o.nonRattlerContacts, constraints);
+  const double n = static_cast<double>(static_cast<std::int64_t>(N) - nr);
+  EXPECT_NEAR(o.excessCoordination, 2.0 * (static_cast<double>(constraints) - (3.0 * n + 3.0)) / n, 1e-12);
+  report("letter.excessCoordination", o.excessCoordination);
+  EXPECT_GE(o.excessCoordination, 0.0);
+  EXPECT_LT(o.excessCoordination, 3.0);  // far below the lattice's: the thinned HCP has collapsed
 }
 
 // Proves: each elaston's energy is 1/2 kn overlap^2 (walls: the same kn), the energies sum to

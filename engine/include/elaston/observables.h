@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 
 #include "elaston/types.h"
 
@@ -52,10 +53,19 @@ struct Observables {
   double coordination = 0;        ///< 2 * sphere-sphere contacts / spheres
   std::int64_t rattlers = 0;      ///< spheres with fewer than rattlerThreshold contacts, found iteratively
   double coordinationNonRattler = 0;  ///< mean contacts (walls included) of the non-rattlers
-  double unbalancedForce = 0;         ///< mean |net force| / mean |contact force|
-  double kineticRatio = 0;            ///< E_kin of the load-bearing spheres and the walls / E_elastic
-  double kineticRattlers = 0;         ///< E_kin of the rattlers (left out of kineticRatio)
-  double wallStressError = 0;         ///< max relative error of the wall stresses against their targets
+  /// Contacts between non-rattlers, sphere-sphere and sphere-wall (the constraints of the rigid network).
+  std::int64_t nonRattlerContacts = 0;
+  /// Excess coordination over isostaticity, 2 (N_c - N_dof) / N_nr: N_c = nonRattlerContacts, N_dof =
+  /// 3 N_nr degrees of freedom of the non-rattlers, plus 3 with stress-controlled walls (6 wall
+  /// translations less the 3 translations of the whole, which cost no work). A stable frictionless
+  /// packing has it >= 0, and jamming theory has it grow like p^(1/2) for these linear contacts (O'Hern
+  /// et al., PRE 68, 011306, 2003). NaN with friction (no sharp isostatic count), without walls, or
+  /// without non-rattlers.
+  double excessCoordination = std::numeric_limits<double>::quiet_NaN();
+  double unbalancedForce = 0;  ///< mean |net force| / mean |contact force|
+  double kineticRatio = 0;     ///< E_kin of the load-bearing spheres and the walls / E_elastic
+  double kineticRattlers = 0;  ///< E_kin of the rattlers (left out of kineticRatio)
+  double wallStressError = 0;  ///< max relative error of the wall stresses against their targets
   double meanContactForce = 0;
   bool rampDone = false;
 };
