@@ -35,7 +35,8 @@ std::string summaryCsv(const std::vector<SampleRecord>& records, const StudyAnal
   std::string out =
       "id,pressure,seed,spheres,contacts,wall_contacts,rattlers,steps,wall_seconds,status,converged,"
       "unbalanced_force,stress_error,kinetic_ratio,volume,packing_fraction,coordination,"
-      "coordination_non_rattler,work_W,mean_energy,mean_force,be_beta,be_beta_err,be_mu,be_mu_err,"
+      "coordination_non_rattler,excess_coordination,work_W,mean_energy,mean_force,be_beta,be_beta_err,be_mu,"
+      "be_mu_err,"
       "be_at_boundary,be_mu_lower95,mb_beta,mb_beta_err,gamma_shape,gamma_shape_err,be_aicc,mb_aicc,"
       "gamma_aicc,best_by_aicc\n";
   for (const SampleRecord& r : records) {
@@ -50,11 +51,11 @@ std::string summaryCsv(const std::vector<SampleRecord>& records, const StudyAnal
            "," + brief(r.wallSeconds) + "," + r.status + "," + (r.converged ? "1" : "0") + "," +
            exact(r.unbalancedForce) + "," + exact(r.stressError) + "," + exact(r.kineticRatio) + "," +
            exact(r.volume) + "," + exact(r.packingFraction) + "," + exact(r.coordination) + "," +
-           exact(r.coordinationNonRattler) + "," + exact(work.count(&r) ? work[&r] : kNaN) + "," +
-           exact(r.meanEnergy) + "," + exact(r.meanForce) + "," + exact(be.beta) + "," + exact(be.betaError) +
-           "," + exact(be.mu) + "," + exact(be.muError) + "," + (be.atBoundary ? "1" : "0") + "," +
-           exact(be.muLowerLimit95) + "," + exact(mb.beta) + "," + exact(mb.betaError) + "," +
-           exact(ga.shape) + "," + exact(ga.shapeError) + "," +
+           exact(r.coordinationNonRattler) + "," + exact(r.excessCoordination) + "," +
+           exact(work.count(&r) ? work[&r] : kNaN) + "," + exact(r.meanEnergy) + "," + exact(r.meanForce) +
+           "," + exact(be.beta) + "," + exact(be.betaError) + "," + exact(be.mu) + "," + exact(be.muError) +
+           "," + (be.atBoundary ? "1" : "0") + "," + exact(be.muLowerLimit95) + "," + exact(mb.beta) + "," +
+           exact(mb.betaError) + "," + exact(ga.shape) + "," + exact(ga.shapeError) + "," +
            exact(ok ? aiccOf(f->ml, stats::ModelKind::BoseEinstein) : kNaN) + "," +
            exact(ok ? aiccOf(f->ml, stats::ModelKind::MaxwellBoltzmann) : kNaN) + "," +
            exact(ok ? aiccOf(f->ml, stats::ModelKind::Gamma) : kNaN) + "," +

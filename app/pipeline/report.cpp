@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 
+#include "elaston/stats/regression.h"
 #include "pipeline/files.h"
 
 #ifndef ELASTON_VERSION
@@ -408,6 +409,40 @@ std::string meanAndSpreadHtml(const std::vector<double>& x) {
 }
 }  // namespace
 
+namespace {
+// What the excess coordination says: whether every packing is rigid (excess >= 0) and how the excess
+// grows with p, against jamming theory's p^(1/2) for linear contacts. Empty with friction (no count).
+std::string excessCoordinationHtml(const std::vector<double>& all, const std::vector<double>& logP,
+                                   const std::vector<double>& logDz) {
+  if (all.empty()) return "";
+  std::size_t negative = 0;
+  for (double v : all) negative += v < 0;
+  std::string h =
+      "<p>The excess coordination &Delta;Z = 2 (N<sub>c</sub> &minus; N<sub>dof</sub>) / N<sub>nr</sub> "
+      "compares the load-bearing network's contacts (walls included) with its degrees of freedom, 3 per "
+      "non-rattler plus 3 for the walls; a rigid frictionless packing has &Delta;Z &ge; 0. ";
+  h += negative == 0
+           ? "It is at least 0 in all " + plural(all.size(), "sample") + ". "
+           : "It is negative (a network with fewer contacts than degrees of freedom, not rigid) in " +
+                 std::to_string(negative) + " of " + plural(all.size(), "sample") + ". ";
+  if (logP.size() >= 3) {
+    try {
+      const stats::LinearRegression L = stats::fitLine(logP, logDz);
+      if (L.ok && std::isfinite(L.slopeError))
+        h +=
+            "Its mean per pressure grows as p<sup>s</sup> with s = " +
+            valueWithErrorHtml(L.slope, L.slopeError) + " (a straight line through the means of " +
+            std::to_string(L.n) +
+            " pressures on logarithmic axes, its error from their scatter about it); jamming theory gives "
+            "s = 1/2 for linear contacts near p = 0 in large packings (O'Hern et al., PRE 68, 011306, 2003).";
+    } catch (const std::exception&) {
+      // All pressures equal or non-finite logs: no slope to give.
+    }
+  }
+  return h + "</p>\n";
+}
+}  // namespace
+
 // The samples pressure by pressure: how many reached static equilibrium, and the packings they give
 // (means over the converged samples, &plusmn; their standard deviation, not an error of the mean).
 std::string samplesTableHtml(const SweepResult& sweep, const StudyAnalysis& a) {
@@ -426,21 +461,33 @@ std::string samplesTableHtml(const SweepResult& sweep, const StudyAnalysis& a) {
       "friction) includes "
       "their wall contacts. One row per sample is in <code>summary.csv</code>.</p>\n"
       "<table><tr><th>p</th><th>at equilibrium</th><th>spheres</th><th>packing fraction</th>"
-      "<th>contacts per sphere</th><th>contacts per non-rattler</th><th>rattlers (% of spheres)</th>"
+      "<th>contacts per sphere</th><th>contacts per non-rattler</th><th>excess coordination &Delta;Z</th>"
+      "<th>rattlers (% of spheres)</th>"
       "<th>steps, median (range)</th><th>wall seconds per sample</th></tr>\n";
+  std::vector<double> allDz, logP, logDz;  // every sample's excess; per pressure ln p, ln <excess>
   for (const auto& [k, runs] : all) {
     const auto& u = used[k];
-    std::vector<double> phi, z, zn, ratt, sph, sec;
+    std::vector<double> phi, z, zn, dz, ratt, sph, sec;
     std::vector<std::int64_t> steps;
     for (auto* r : u) {
       phi.push_back(r->packingFraction);
       z.push_back(r->coordination);
       zn.push_back(r->coordinationNonRattler);
+      if (std::isfinite(r->excessCoordination)) {
+        dz.push_back(r->excessCoordination);
+        allDz.push_back(r->excessCoordination);
+      }
       sph.push_back(static_cast<double>(r->spheres));
       ratt.push_back(
           r->spheres > 0 ? 100.0 * static_cast<double>(r->rattlers) / static_cast<double>(r->spheres) : 0.0);
       sec.push_back(r->wallSeconds);
       steps.push_back(r->steps);
+    }
+    if (!dz.empty()) {
+      double m = 0;
+      for (double v : dz) m += v;
+      m /= static_cast<double>(dz.size());
+      if (m > 0 && pressure[k] > 0) logP.push_back(std::log(pressure[k])), logDz.push_back(std::log(m));
     }
     std::string stepText = "&ndash;", secText = "&ndash;", sphText = "&ndash;";
     if (!steps.empty()) {
@@ -462,9 +509,11 @@ std::string samplesTableHtml(const SweepResult& sweep, const StudyAnalysis& a) {
     h += "<tr><td>" + figureNumber(pressure[k]) + "</td><td>" + std::to_string(u.size()) + " of " +
          std::to_string(runs.size()) + "</td><td>" + sphText + "</td><td>" + meanAndSpreadHtml(phi) +
          "</td><td>" + meanAndSpreadHtml(z) + "</td><td>" + meanAndSpreadHtml(zn) + "</td><td>" +
-         meanAndSpreadHtml(ratt) + "</td><td>" + stepText + "</td><td>" + secText + "</td></tr>\n";
+         meanAndSpreadHtml(dz) + "</td><td>" + meanAndSpreadHtml(ratt) + "</td><td>" + stepText +
+         "</td><td>" + secText + "</td></tr>\n";
   }
-  return h + "</table>\n";
+  h += "</table>\n";
+  return h + excessCoordinationHtml(allDz, logP, logDz);
 }
 
 std::string reportHtml(const Experiment& e, const SweepResult& sweep, const StudyAnalysis& a,

@@ -122,6 +122,7 @@ SampleRecord SampleSession::record() const {
   r.packingFraction = o.packingFraction;
   r.coordination = o.coordination;
   r.coordinationNonRattler = o.coordinationNonRattler;
+  r.excessCoordination = o.excessCoordination;
   r.wallWork = o.energy.wallWork;
   r.elasticEnergy = o.energy.elastic();
   r.stateHash = sim_->stateHash();

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,6 +48,9 @@ struct SampleRecord {
   double wallSeconds = 0;
   double unbalancedForce = 0, stressError = 0, kineticRatio = 0;
   double volume = 0, initialVolume = 0, packingFraction = 0, coordination = 0, coordinationNonRattler = 0;
+  /// Observables::excessCoordination: 2 (N_c - N_dof) / N_nr of the load-bearing network (NaN with
+  /// friction, or read from a result.json written before it existed).
+  double excessCoordination = std::numeric_limits<double>::quiet_NaN();
   double meanEnergy = 0, meanForce = 0;  ///< over sphere-sphere contacts with E > 0
   double wallWork = 0, elasticEnergy = 0;
   std::uint64_t stateHash = 0;

@@ -5,8 +5,10 @@
 #include <QJsonObject>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <filesystem>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -77,6 +79,9 @@ std::string sampleRecordJson(const SampleRecord& r) {
   o["packing_fraction"] = r.packingFraction;
   o["coordination"] = r.coordination;
   o["coordination_non_rattler"] = r.coordinationNonRattler;
+  // JSON has no NaN: a count that does not apply (friction) is null.
+  o["excess_coordination"] =
+      std::isfinite(r.excessCoordination) ? QJsonValue(r.excessCoordination) : QJsonValue();
   o["mean_energy"] = r.meanEnergy;
   o["mean_force"] = r.meanForce;
   o["wall_work"] = r.wallWork;
@@ -124,6 +129,8 @@ SampleRecord readSampleRecord(const std::string& path) {
   r.packingFraction = o["packing_fraction"].toDouble();
   r.coordination = o["coordination"].toDouble();
   r.coordinationNonRattler = o["coordination_non_rattler"].toDouble();
+  r.excessCoordination = o["excess_coordination"].isDouble() ? o["excess_coordination"].toDouble()
+                                                             : std::numeric_limits<double>::quiet_NaN();
   r.meanEnergy = o["mean_energy"].toDouble();
   r.meanForce = o["mean_force"].toDouble();
   r.wallWork = o["wall_work"].toDouble();

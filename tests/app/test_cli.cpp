@@ -78,6 +78,11 @@ TEST(Cli, QuickPresetWritesEveryOutput) {
                           "packing_fraction", "coordination", "work_W",           "mean_energy",  "be_beta",
                           "be_beta_err",      "be_mu",        "mb_beta",          "be_aicc",      "mb_aicc"})
     EXPECT_GE(summary.column(col), 0) << col;
+  // Every packing at static equilibrium is rigid: at least as many contacts in its load-bearing network
+  // as degrees of freedom (excess coordination >= 0; frictionless, so the count applies).
+  ASSERT_GE(summary.column("excess_coordination"), 0);
+  for (auto& row : summary.rows)
+    EXPECT_GE(std::stod(row[static_cast<std::size_t>(summary.column("excess_coordination"))]), 0.0) << row[0];
   for (auto& row : summary.rows) {
     EXPECT_EQ(row[static_cast<std::size_t>(summary.column("converged"))], "1");
     const std::string id = row[0];

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <regex>
 #include <set>
@@ -404,6 +405,49 @@ TEST(Report, SamplesTableGivesEachPressuresPackingsOverItsConvergedSamples) {
   EXPECT_EQ(row20.find("0.99"), std::string::npos) << row20;
   EXPECT_EQ(row20.find("9.9"), std::string::npos) << row20;
   EXPECT_EQ(samplesTableHtml(SweepResult{}, a), "");
+}
+
+TEST(Report, ExcessCoordinationIsTabledAndItsGrowthWithPressureFitted) {
+  // Excess coordination 0.3 p^(1/2) (jamming theory's law for linear contacts), two samples per pressure
+  // spread by +-5% about it: the table gives each pressure's mean and spread, and the slope on log axes
+  // comes back as 1/2. One negative sample is counted as not rigid.
+  const Experiment e = experiment();
+  std::vector<SampleRecord> records;
+  const double ps[4] = {1, 4, 16, 64};
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 2; ++j) {
+      records.push_back(sample(k, j, ps[k], beEnergies(5, -0.05, 300, 11 + 2 * k + j)));
+      records.back().excessCoordination = 0.3 * std::sqrt(ps[k]) * (j == 0 ? 0.95 : 1.05) * (1 + 0.01 * k);
+    }
+  const StudyAnalysis a = analyseStudy(e, records);
+  SweepResult s;
+  s.records = records;
+  const std::string table = samplesTableHtml(s, a);
+  EXPECT_NE(table.find("excess coordination &Delta;Z"), std::string::npos) << table;
+  const std::string row16 = section(table, "<tr><td>16</td>", "</tr>");
+  const double m16 = 0.3 * 4 * 1.02, sd16 = std::sqrt(2.0) * 0.05 * 0.3 * 4 * 1.02;
+  EXPECT_NE(row16.find("<td>" + valueWithErrorHtml(m16, sd16) + "</td>"), std::string::npos) << row16;
+  EXPECT_NE(table.find("at least 0 in all 8 samples"), std::string::npos) << table;
+  const auto at = table.find("p<sup>s</sup> with s = ");
+  ASSERT_NE(at, std::string::npos) << table;
+  const double slope = std::stod(table.substr(at + std::string("p<sup>s</sup> with s = ").size()));
+  EXPECT_NEAR(slope, 0.5, 0.01) << table;
+  EXPECT_NE(table.find("s = 1/2 for linear contacts"), std::string::npos);
+  // One sample below isostatic: said, with the count.
+  records[0].excessCoordination = -0.1;
+  SweepResult s2;
+  s2.records = records;
+  const StudyAnalysis a2 = analyseStudy(e, records);
+  EXPECT_NE(samplesTableHtml(s2, a2).find("negative (a network with fewer contacts than degrees of freedom, "
+                                          "not rigid) in 1 of 8 samples"),
+            std::string::npos);
+  // Frictional samples (no isostatic count): a dash in the column and no sentence.
+  for (auto& r : records) r.excessCoordination = std::numeric_limits<double>::quiet_NaN();
+  SweepResult s3;
+  s3.records = records;
+  const std::string t3 = samplesTableHtml(s3, analyseStudy(e, records));
+  EXPECT_EQ(t3.find("&Delta;Z = 2"), std::string::npos) << t3;
+  EXPECT_NE(section(t3, "<tr><td>16</td>", "</tr>").find("<td>&ndash;</td>"), std::string::npos) << t3;
 }
 
 TEST(Report, TheLettersBetaIsComparedAsARatioAndPlacedAtAPressure) {

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "app_test_support.h"
 #include "pipeline/analysis.h"
@@ -141,6 +143,36 @@ TEST(Sweep, InterruptedSweepResumesToTheSameResults) {
   finish(e, cut.path, resumed);
   EXPECT_EQ(summaryWithoutTiming(full.path), summaryWithoutTiming(cut.path));
   EXPECT_EQ(readFile(full / "fits.csv"), readFile(cut / "fits.csv"));
+}
+
+TEST(Sweep, ResultJsonKeepsTheExcessCoordinationAndItsAbsence) {
+  // A frictional sample has no isostatic count (NaN); JSON has no NaN, so it is written as null and read
+  // back as NaN, not as 0 (a rigid-looking "0" would be a claim). A result.json from before the field
+  // existed reads as NaN too. A value reads back exactly.
+  TempDir d("record");
+  SampleRecord r;
+  r.task.id = "p00_s00";
+  r.task.pressure = 10;
+  r.status = "converged";
+  r.converged = true;
+  r.energies = {1e-3, 2e-3};
+  r.forces = {4.5, 6.3};
+  auto roundTrip = [&](double excess) {
+    r.excessCoordination = excess;
+    const std::string path = d / "result.json";
+    std::ofstream(path) << sampleRecordJson(r);
+    return readSampleRecord(path).excessCoordination;
+  };
+  EXPECT_EQ(roundTrip(0.4593021), 0.4593021);
+  EXPECT_NE(sampleRecordJson(r).find("\"excess_coordination\""), std::string::npos);
+  EXPECT_TRUE(std::isnan(roundTrip(std::numeric_limits<double>::quiet_NaN())));
+  std::string old = sampleRecordJson(r);
+  const auto at = old.find("\"excess_coordination\"");
+  ASSERT_NE(at, std::string::npos);
+  old.erase(at, old.find(',', at) - at + 1);  // compact JSON: the key, its value and the comma
+  ASSERT_EQ(old.find("excess_coordination"), std::string::npos);
+  std::ofstream(d / "old.json") << old;
+  EXPECT_TRUE(std::isnan(readSampleRecord(d / "old.json").excessCoordination));
 }
 
 TEST(Sweep, ADifferentExperimentInTheSameDirectoryIsRefused) {
