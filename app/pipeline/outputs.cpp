@@ -35,10 +35,9 @@ std::string summaryCsv(const std::vector<SampleRecord>& records, const StudyAnal
   std::string out =
       "id,pressure,seed,spheres,contacts,wall_contacts,rattlers,steps,wall_seconds,status,converged,"
       "unbalanced_force,stress_error,kinetic_ratio,volume,packing_fraction,coordination,"
-      "coordination_non_rattler,excess_coordination,work_W,mean_energy,mean_force,be_beta,be_beta_err,be_mu,"
-      "be_mu_err,"
-      "be_at_boundary,be_mu_lower95,mb_beta,mb_beta_err,gamma_shape,gamma_shape_err,be_aicc,mb_aicc,"
-      "gamma_aicc,best_by_aicc\n";
+      "coordination_non_rattler,excess_coordination,work_W,mean_energy,mean_force,be_beta,be_beta_err,"
+      "be_mu,be_mu_err,be_at_boundary,be_mu_lower95,mb_beta,mb_beta_err,gamma_shape,gamma_shape_err,"
+      "be_aicc,mb_aicc,gamma_aicc,best_by_aicc\n";
   for (const SampleRecord& r : records) {
     const stats::SampleAnalysis* f = fits.count(&r) ? fits[&r] : nullptr;
     const bool ok = f && f->ok;
