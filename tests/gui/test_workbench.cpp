@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "charts/chart_style.h"
 #include "charts/fit_table.h"
 #include "charts/histogram_chart.h"
 #include "charts/sweep_chart.h"
@@ -212,6 +213,25 @@ TEST_F(Workbench, RunsASmallSampleToEquilibriumAndTheChartsHoldFiniteFits) {
   const auto& fr = *w->shownFrame();
   EXPECT_LT(fr.status.unbalancedForce, w->currentSetup().experiment.config.tolerances.unbalancedForce);
   EXPECT_DOUBLE_EQ(fr.status.progress, 1.0);
+  // The packing in a line under the view: phi, z, the load-bearing network's z and excess coordination
+  // (>= 0: the relaxed packing is rigid) and the rattlers, from the shown frame.
+  {
+    ASSERT_TRUE(fr.snapshot);
+    const Observables& o = fr.snapshot->observables;
+    const QString text = w->packingLabel()->text();
+    EXPECT_TRUE(text.contains(QStringLiteral("φ\u00a0=\u00a0") + charts::formatNumber(o.packingFraction, 4)))
+        << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("load-bearing: z\u00a0=\u00a0") +
+                              charts::formatNumber(o.coordinationNonRattler, 3)))
+        << text.toStdString();
+    ASSERT_TRUE(std::isfinite(o.excessCoordination));
+    EXPECT_GE(o.excessCoordination, 0.0);
+    EXPECT_TRUE(
+        text.contains(QStringLiteral("ΔZ\u00a0=\u00a0") + charts::formatNumber(o.excessCoordination, 2)))
+        << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("%1\u00a0rattlers").arg(o.rattlers))) << text.toStdString();
+    EXPECT_LE(w->packingLabel()->minimumSizeHint().width(), 200) << "it wraps, it does not widen the window";
+  }
   const LiveFits& f = *w->shownFits();
   ASSERT_TRUE(f.ok) << f.message;
   EXPECT_TRUE(std::isfinite(f.energyModels.boseEinstein.beta) && f.energyModels.boseEinstein.beta > 0);

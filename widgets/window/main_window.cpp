@@ -103,6 +103,22 @@ QString g(double v, int digits = 4) {
   return formatNumber(v, digits);
 }
 
+// "φ = 0.5837 · z = 5.51 · load-bearing: z = 6.12, ΔZ = 0.46 · 39 rattlers (3.6%)", with no line break
+// inside "name = value" when the label wraps.
+QString packingText(const Observables& o) {
+  const QString eq = QStringLiteral("\u00a0=\u00a0");
+  QString t =
+      QStringLiteral("φ") + eq + g(o.packingFraction) + QStringLiteral(" · z") + eq + g(o.coordination, 3);
+  if (o.spheres > o.rattlers) {
+    t += QObject::tr(" · load-bearing: z") + eq + g(o.coordinationNonRattler, 3);
+    if (std::isfinite(o.excessCoordination)) t += QStringLiteral(", ΔZ") + eq + g(o.excessCoordination, 2);
+  }
+  const double share =
+      o.spheres > 0 ? 100.0 * static_cast<double>(o.rattlers) / static_cast<double>(o.spheres) : 0;
+  t += QObject::tr(" · %1\u00a0rattlers (%2%)").arg(o.rattlers).arg(share, 0, 'f', 1);
+  return t;
+}
+
 QString statusText(const LiveStatus& s) {
   if (s.running) return QObject::tr("Running");
   switch (s.status) {
@@ -315,6 +331,15 @@ QWidget* MainWindow::buildViewPanel() {
     heavyClock_.restart();
   });
 
+  packingLabel_ = new QLabel(panel);
+  packingLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  packingLabel_->setWordWrap(true);  // on two lines in a narrow panel, not a wider window
+  packingLabel_->setToolTip(
+      tr("φ: packing fraction. z: sphere-sphere contacts per sphere. Load-bearing: the spheres left when "
+         "the rattlers (fewer than 4 contacts, 2 with friction, walls included) are taken away; their z "
+         "counts wall contacts, and ΔZ = 2 (N_c − N_dof) / N_nr is their excess over isostaticity "
+         "(≥ 0 for a rigid frictionless packing; not defined with friction)."));
+  layout->addWidget(packingLabel_);
   pickLabel_ = new QLabel(tr("Click a sphere or a force chain to read it."), panel);
   pickLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   pickLabel_->setMinimumHeight(38);
@@ -693,6 +718,7 @@ void MainWindow::onFrame(std::shared_ptr<const LiveFrame> frame) {
   }
   const HeldRepaints held({statusBar()}, {});
   const LiveStatus& s = frame->status;
+  if (frame->snapshot) packingLabel_->setText(packingText(frame->snapshot->observables));
   statusState_->setText(statusText(s));
   const QString color = s.status == RunStatus::BlewUp                    ? QStringLiteral("#b00020")
                         : s.status == RunStatus::Converged && !s.running ? QStringLiteral("#007a3d")

@@ -90,6 +90,8 @@ class MainWindow : public QMainWindow {
   QTabWidget* tabs() const { return tabs_; }
   QAction* action(Action a) const;
   QLabel* pickLabel() const { return pickLabel_; }
+  /// The shown packing in one line: phi, z, the load-bearing network's z and excess coordination, rattlers.
+  QLabel* packingLabel() const { return packingLabel_; }
 
   /// The setup of the sample shown (with the live changes made since it was built).
   SessionSetup currentSetup() const;
@@ -193,6 +195,7 @@ class MainWindow : public QMainWindow {
   QLabel* thresholdLabel_ = nullptr;
   QCheckBox *walls_ = nullptr, *spheres_ = nullptr, *chains_ = nullptr;
   QLabel* pickLabel_ = nullptr;
+  QLabel* packingLabel_ = nullptr;
   QTimer* viewTimer_ = nullptr;
   std::shared_ptr<const Snapshot> viewPending_;
   QElapsedTimer viewClock_, renderClock_;
