@@ -599,4 +599,16 @@ TEST(Findings, ThePaperPresetsVerdictsHoldOnOneSamplePerPressure) {
   EXPECT_NE(html.find("mu~ = 0&minus; (at bound)"), std::string::npos);
   EXPECT_FALSE(std::regex_search(html, std::regex("mu~ = -[0-9.]+e-")));  // e.g. "mu~ = -2.07004e-10"
   EXPECT_NE(v.find("not borne out at any of the 8"), std::string::npos) << v;
+  // The packings (docs/findings.md, "The packings themselves"): every one is rigid, and its excess
+  // coordination over isostaticity grows with the pressure.
+  const CsvTable summary = parseCsv(readFile(d / "summary.csv"), "summary.csv");
+  ASSERT_EQ(summary.rows.size(), 8u);
+  std::map<double, double> dz;
+  for (const auto& row : summary.rows)
+    dz[std::stod(row[static_cast<std::size_t>(summary.column("pressure"))])] =
+        std::stod(row[static_cast<std::size_t>(summary.column("excess_coordination"))]);
+  for (const auto& [p, x] : dz) EXPECT_GE(x, 0.0) << "p = " << p;
+  EXPECT_GT(dz.rbegin()->second, dz.begin()->second);
+  EXPECT_NE(html.find("It is at least 0 in all 8 samples."), std::string::npos);
+  EXPECT_NE(html.find("grows as p<sup>s</sup> with s = 0."), std::string::npos);
 }
