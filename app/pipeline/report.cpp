@@ -396,11 +396,15 @@ std::string letterPressureHtml(const StudyAnalysis& a) {
 namespace {
 // "0.5815 &plusmn; 0.0023": a mean and the spread of the samples about it, both to the place of the
 // spread's second significant digit (a single sample: the value to 4 significant digits).
-std::string meanAndSpreadHtml(const std::vector<double>& x) {
-  if (x.empty()) return "&ndash;";
+double mean(const std::vector<double>& x) {
   double m = 0;
   for (double v : x) m += v;
-  m /= static_cast<double>(x.size());
+  return m / static_cast<double>(x.size());
+}
+
+std::string meanAndSpreadHtml(const std::vector<double>& x) {
+  if (x.empty()) return "&ndash;";
+  const double m = mean(x);
   if (x.size() == 1) return significant(m, 4);
   double ss = 0;
   for (double v : x) ss += (v - m) * (v - m);
@@ -483,11 +487,9 @@ std::string samplesTableHtml(const SweepResult& sweep, const StudyAnalysis& a) {
       sec.push_back(r->wallSeconds);
       steps.push_back(r->steps);
     }
-    if (!dz.empty()) {
-      double m = 0;
-      for (double v : dz) m += v;
-      m /= static_cast<double>(dz.size());
-      if (m > 0 && pressure[k] > 0) logP.push_back(std::log(pressure[k])), logDz.push_back(std::log(m));
+    if (!dz.empty() && mean(dz) > 0 && pressure[k] > 0) {
+      logP.push_back(std::log(pressure[k]));
+      logDz.push_back(std::log(mean(dz)));
     }
     std::string stepText = "&ndash;", secText = "&ndash;", sphText = "&ndash;";
     if (!steps.empty()) {
@@ -498,13 +500,10 @@ std::string samplesTableHtml(const SweepResult& sweep, const StudyAnalysis& a) {
       stepText = brief(med) + (n > 1 ? " (" + std::to_string(steps.front()) + "&ndash;" +
                                            std::to_string(steps.back()) + ")"
                                      : std::string());
-      double ts = 0, ns = 0;
-      for (double t : sec) ts += t;
-      for (double v : sph) ns += v;
       char b[32];
-      std::snprintf(b, sizeof b, "%.2f", ts / static_cast<double>(n));
+      std::snprintf(b, sizeof b, "%.2f", mean(sec));
       secText = b;
-      sphText = brief(std::round(ns / static_cast<double>(n)));
+      sphText = brief(std::round(mean(sph)));
     }
     h += "<tr><td>" + figureNumber(pressure[k]) + "</td><td>" + std::to_string(u.size()) + " of " +
          std::to_string(runs.size()) + "</td><td>" + sphText + "</td><td>" + meanAndSpreadHtml(phi) +
