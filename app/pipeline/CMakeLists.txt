@@ -4,5 +4,5 @@ add_library(elaston_pipeline STATIC experiment.cpp files.cpp sample_run.cpp swee
                                     report.cpp speed_study.cpp)
 target_include_directories(elaston_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(elaston_pipeline PUBLIC elaston_engine elaston_stats elaston_statefile elaston_pipeline_spec
-                                              Qt6::Core Threads::Threads PRIVATE elaston_warnings)
+                                              Qt6::Core Threads::Threads PRIVATE elaston_parallel elaston_warnings)
 target_compile_definitions(elaston_pipeline PRIVATE ELASTON_VERSION="${PROJECT_VERSION}")

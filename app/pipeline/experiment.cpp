@@ -246,7 +246,8 @@ const std::vector<Field>& registry() {
     f.push_back(
         EL_NUM("integration.skin", config.integration.skin, "(0, 2]", "Verlet skin in mean diameters"));
     f.push_back(EL_INT("integration.lanes", config.integration.lanes, "[1, 64]",
-                       "threads per sample (a sweep runs samples in parallel instead)"));
+                       "parts the contact loop is split into; cores no sample takes run them on threads (the "
+                       "result depends on the lanes, not the threads)"));
     f.push_back(
         EL_BOOL("integration.sortSpheres", config.integration.sortSpheres, "cell-sort spheres in memory"));
     f.push_back(
@@ -285,8 +286,9 @@ const std::vector<Field>& registry() {
     // outputs
     f.push_back(EL_BOOL("outputs.elastons", outputs.elastons, "write samples/<id>/elastons.csv"));
     f.push_back(EL_BOOL("outputs.state", outputs.state, "write samples/<id>/state.h5"));
-    f.push_back(EL_BOOL("outputs.network", outputs.network,
-                        "write samples/<id>/network.vtkhdf (spheres and contact network; ParaView opens it)"));
+    f.push_back(
+        EL_BOOL("outputs.network", outputs.network,
+                "write samples/<id>/network.vtkhdf (spheres and contact network; ParaView opens it)"));
     f.push_back(EL_BOOL("outputs.figures", outputs.figures, "write figures/*.png and *.svg"));
     f.push_back(
         EL_BOOL("outputs.image3d", outputs.image3d, "write figures/force_network.png (needs a display)"));

@@ -530,13 +530,16 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
   h += "<h1>Elaston Workbench report: " + htmlText(e.name) + "</h1>\n";
   double secs = 0;
   std::int64_t steps = 0;
-  for (auto& r : sweep.records) secs += r.wallSeconds, steps += r.steps;
+  int threads = 1;
+  for (auto& r : sweep.records)
+    secs += r.wallSeconds, steps += r.steps, threads = std::max(threads, r.threads);
   h += "<p>Program " ELASTON_VERSION ", written " +
        QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString() + ". " +
        plural(sweep.records.size(), "sample") + " (" + std::to_string(a.used.size()) +
        " at static equilibrium and analysed, " + std::to_string(a.excluded.size()) + " excluded); " +
-       std::to_string(steps) + " steps, " + brief(secs) +
-       " s of simulation in all. Every parameter is in <code>experiment.json</code>; one row per sample in "
+       std::to_string(steps) + " steps, " + brief(secs) + " s of simulation in all" +
+       (threads > 1 ? " (each sample's lanes on up to " + std::to_string(threads) + " threads)" : "") +
+       ". Every parameter is in <code>experiment.json</code>; one row per sample in "
        "<code>summary.csv</code>; every fit in <code>fits.csv</code>; the data behind each figure in "
        "<code>histograms/</code>.</p>\n";
 

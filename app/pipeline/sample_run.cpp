@@ -114,6 +114,7 @@ SampleRecord SampleSession::record() const {
   r.rattlers = o.rattlers;
   r.steps = sim_->state().step;  // from the lattice: a continued sample counts the steps before too
   r.wallSeconds = seconds_;
+  r.threads = sim_->executorThreads();
   r.unbalancedForce = o.unbalancedForce;
   r.stressError = o.wallStressError;
   r.kineticRatio = o.kineticRatio;

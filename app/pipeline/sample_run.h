@@ -46,6 +46,7 @@ struct SampleRecord {
   std::int64_t spheres = 0, contacts = 0, wallContacts = 0, rattlers = 0;
   std::int64_t steps = 0;
   double wallSeconds = 0;
+  int threads = 1;  ///< threads that ran the lanes (integration.lanes) of the last relax()
   double unbalancedForce = 0, stressError = 0, kineticRatio = 0;
   double volume = 0, initialVolume = 0, packingFraction = 0, coordination = 0, coordinationNonRattler = 0;
   /// Observables::excessCoordination: 2 (N_c - N_dof) / N_nr of the load-bearing network (NaN with

@@ -9,10 +9,12 @@
 #include <condition_variable>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <thread>
 
+#include "parallel/thread_pool.h"
 #include "pipeline/files.h"
 #include "statefile/state_file.h"
 
@@ -71,6 +73,7 @@ std::string sampleRecordJson(const SampleRecord& r) {
   o["rattlers"] = static_cast<double>(r.rattlers);
   o["steps"] = static_cast<double>(r.steps);
   o["wall_seconds"] = r.wallSeconds;
+  o["threads"] = r.threads;
   o["unbalanced_force"] = r.unbalancedForce;
   o["stress_error"] = r.stressError;
   o["kinetic_ratio"] = r.kineticRatio;
@@ -121,6 +124,7 @@ SampleRecord readSampleRecord(const std::string& path) {
   r.rattlers = static_cast<std::int64_t>(o["rattlers"].toDouble());
   r.steps = static_cast<std::int64_t>(o["steps"].toDouble());
   r.wallSeconds = o["wall_seconds"].toDouble();
+  r.threads = o["threads"].toInt(1);  // missing: written before threads per sample, when a sample had 1
   r.unbalancedForce = o["unbalanced_force"].toDouble();
   r.stressError = o["stress_error"].toDouble();
   r.kineticRatio = o["kinetic_ratio"].toDouble();
@@ -191,6 +195,11 @@ std::vector<std::string> differingKeys(const Experiment& a, const Experiment& b)
   return keys;
 }
 
+int threadsPerSample(int lanes, int jobs, int cores) {
+  if (lanes < 1 || jobs < 1 || cores < 1) return 1;
+  return std::max(1, std::min(lanes, cores / jobs));
+}
+
 SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOptions& options) {
   e.validate();
   makeDirectories(dir);
@@ -223,9 +232,12 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
     }
   }
 
-  int jobs =
-      options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores =
+      options.cores > 0 ? options.cores : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int jobs = options.jobs > 0 ? options.jobs : cores;
   jobs = std::max(1, std::min<int>(jobs, static_cast<int>(todo.size())));
+  const int threadsEach = threadsPerSample(e.config.integration.lanes, jobs, cores);
+  if (!todo.empty()) result.jobs = jobs, result.threadsPerSample = threadsEach;
 
   // Samples still to run per pressure: when one reaches 0, its extras can be computed.
   std::vector<int> toRun;
@@ -240,6 +252,9 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
   prog.total = tasks.size();
   prog.skipped = result.skipped;
   prog.done = result.skipped;
+  prog.jobs = jobs;
+  prog.threadsPerSample = threadsEach;
+  prog.cores = cores;
   const auto start = std::chrono::steady_clock::now();
   double busySeconds = 0;  // summed wall seconds of the samples run now
   std::size_t next = 0, ranNow = 0;
@@ -259,6 +274,10 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
   }
   auto cancelled = [&] { return options.cancel && options.cancel->load(); };
   auto worker = [&]() {
+    // One pool per worker, reused by its samples one after another (a pool serves one simulation at a
+    // time); each session is destroyed before the pool.
+    std::unique_ptr<ThreadPool> pool;
+    if (threadsEach > 1) pool = std::make_unique<ThreadPool>(threadsEach);
     while (true) {
       std::size_t i;
       {
@@ -274,6 +293,7 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
       const auto t0 = std::chrono::steady_clock::now();
       try {
         SampleSession session(e, t);
+        if (pool) session.simulation().setExecutor(pool.get());
         const RunResult rr = session.relax({}, options.cancel);
         if (rr.status != RunStatus::Cancelled) {
           SampleRecord r = session.record();

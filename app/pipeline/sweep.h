@@ -21,10 +21,16 @@ struct SweepProgress {
   double elapsedSeconds = 0, etaSeconds = -1;  ///< -1: not known yet
   std::string lastFinished;                    ///< id of the sample that just finished
   bool lastFailed = false;                     ///< ... with no result (an error; nothing written)
+  int jobs = 1;                                ///< samples run at once
+  int threadsPerSample = 1;                    ///< threads that run each sample's lanes
+  int cores = 1;                               ///< the cores the plan was made for
 };
 
 struct SweepOptions {
   int jobs = 0;  ///< samples run at once; 0: the number of cores
+  /// Cores to plan for; 0: std::thread::hardware_concurrency(). Cores that no sample takes run the
+  /// lanes of the samples (integration.lanes > 1) on threads of their own: see threadsPerSample().
+  int cores = 0;
   const std::atomic<bool>* cancel = nullptr;
   /// Called (serialised, from any thread) when a sample starts or finishes.
   std::function<void(const SweepProgress&)> progress;
@@ -40,7 +46,14 @@ struct SweepResult {
   bool cancelled = false;
   std::vector<std::string> errors;     ///< one line per failed sample (blew up, or an error writing it)
   std::vector<PressureExtras> extras;  ///< of the pressures finished during this run (any order)
+  int jobs = 0;                        ///< samples run at once (0: none ran)
+  int threadsPerSample = 1;            ///< threads that ran each sample's lanes
 };
+
+/// Threads for each sample's lanes when `jobs` samples run at once on `cores` cores: the cores that no
+/// sample takes, shared out, and never more than the lanes (a lane is the unit of parallel work). The
+/// trajectory depends on the lanes only, so this choice never changes a result.
+int threadsPerSample(int lanes, int jobs, int cores);
 
 /// Runs (or resumes) the sweep in `dir`. Throws PipelineError if dir cannot be written or holds the
 /// results of a different experiment (naming the first key that differs).

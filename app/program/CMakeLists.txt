@@ -2,7 +2,7 @@
 # QtCharts figure renderer, the VTK force-network image and the window.
 add_library(elaston_cli STATIC cli.cpp)
 target_include_directories(elaston_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(elaston_cli PUBLIC elaston_pipeline PRIVATE elaston_warnings)
+target_link_libraries(elaston_cli PUBLIC elaston_pipeline PRIVATE elaston_parallel elaston_warnings)
 target_compile_definitions(elaston_cli PRIVATE ELASTON_VERSION="${PROJECT_VERSION}")
 
 add_executable(elaston main.cpp)

@@ -7,10 +7,13 @@
 #include <csignal>
 #include <cstdio>
 #include <iomanip>
+#include <memory>
 #include <ostream>
 #include <sstream>
+#include <thread>
 
 #include "elaston/stats/format.h"
+#include "parallel/thread_pool.h"
 #include "pipeline/analysis.h"
 #include "pipeline/experiment.h"
 #include "pipeline/files.h"
@@ -139,9 +142,15 @@ std::string duration(double s) {
 
 class ProgressPrinter {
  public:
-  ProgressPrinter(std::ostream& err, bool quiet) : err_(err), quiet_(quiet), tty_(::isatty(2) == 1) {}
+  ProgressPrinter(std::ostream& err, bool quiet, int lanes)
+      : err_(err), quiet_(quiet), tty_(::isatty(2) == 1), lanes_(lanes) {}
   void operator()(const SweepProgress& p) {
     if (quiet_) return;
+    if (!printedPlan_) {
+      printedPlan_ = true;
+      const std::string plan = threadsPlan(p, lanes_);
+      if (!plan.empty()) err_ << plan << "\n";
+    }
     if (tty_) {
       const int width = 30;
       const double frac =
@@ -166,7 +175,8 @@ class ProgressPrinter {
  private:
   std::ostream& err_;
   bool quiet_, tty_;
-  bool printedStart_ = false;
+  int lanes_;
+  bool printedStart_ = false, printedPlan_ = false;
 };
 
 // A directory holding a study of `elaston run` (its experiment.json or summary.csv): another command's
@@ -503,7 +513,6 @@ int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostr
   }
   if (outDir.empty()) throw PipelineError("elaston run: --out DIR is required (see elaston run --help)");
   installInterruptHandler();
-  ProgressPrinter printer(err, quiet);
 
   if (!from.empty()) {
     if (!file.empty() || !presetName.empty())
@@ -530,6 +539,15 @@ int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostr
       task.seed = loaded.meta.seed;
     }
     SampleSession session(e, task, simulationFromState(loaded.state));
+    const int lanes = session.simulation().config().integration.lanes;
+    const int threads =
+        threadsPerSample(lanes, 1, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    std::unique_ptr<ThreadPool> pool;
+    if (threads > 1) {
+      pool = std::make_unique<ThreadPool>(threads);
+      session.simulation().setExecutor(pool.get());
+      if (!quiet) err << "its " << lanes << " lanes (integration.lanes) run on " << threads << " threads\n";
+    }
     makeDirectories(outDir);
     writeFileAtomic(outDir + "/experiment.json", toJson(e));
     if (!quiet) err << "continuing " << task.id << " from step " << session.simulation().state().step << "\n";
@@ -551,6 +569,7 @@ int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostr
   }
 
   const Experiment e = composeExperiment(presetName, file, sets);
+  ProgressPrinter printer(err, quiet, e.config.integration.lanes);
   SweepOptions so;
   so.jobs = jobs;
   so.cancel = &g_cancel;
@@ -674,6 +693,22 @@ int keysCommand(const std::vector<std::string>& a, std::ostream& out) {
   return 0;
 }
 }  // namespace
+
+// (cli.h)
+std::string threadsPlan(const pipeline::SweepProgress& p, int lanes) {
+  if (p.total <= p.skipped) return "";
+  if (p.threadsPerSample > 1)
+    return "each sample's " + std::to_string(lanes) + " lanes (integration.lanes) run on " +
+           std::to_string(p.threadsPerSample) + " threads";
+  const int free = p.jobs > 0 ? p.cores / p.jobs : 0;
+  if (lanes != 1 || free < 2) return "";
+  const std::string samples =
+      p.jobs == 1 ? "1 sample at a time leaves " : std::to_string(p.jobs) + " samples at a time leave ";
+  return "note: " + samples + std::to_string(p.cores - p.jobs) + " of " + std::to_string(p.cores) +
+         " cores idle; --set integration.lanes=" + std::to_string(free) + " would run each sample on " +
+         std::to_string(free) +
+         " threads (another trajectory: a run's result depends on its lanes, never on its threads)";
+}
 
 void installInterruptHandler() {
   g_cancel.store(false);

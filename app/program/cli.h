@@ -11,6 +11,7 @@
 
 #include "elaston/simulation.h"
 #include "pipeline/figure_spec.h"
+#include "pipeline/sweep.h"
 
 namespace elaston::cli {
 
@@ -24,6 +25,11 @@ struct Services {
 /// out/err; returns the exit status (0 success, 1 bad input or failure, 130 interrupted).
 int runCommand(const std::vector<std::string>& args, const Services& services, std::ostream& out,
                std::ostream& err);
+
+/// The line `elaston run` prints about threads before its first sample: how each sample's `lanes` are
+/// spread over threads, or which --set would use the cores the samples leave idle. Empty when there is
+/// nothing to say (every core has a sample, or nothing runs).
+std::string threadsPlan(const pipeline::SweepProgress& p, int lanes);
 
 /// The top-level usage text.
 std::string usage();

@@ -16,6 +16,7 @@
 
 #include "app_test_support.h"
 #include "pipeline/files.h"
+#include "program/cli.h"
 
 using namespace elaston::pipeline;
 using elaston::testing::TempDir;
@@ -152,6 +153,45 @@ TEST(Cli, QuickPresetWritesEveryOutput) {
   ASSERT_EQ(again.status, 0) << again.output;
   EXPECT_NE(again.output.find("0 run now, 6 read back"), std::string::npos) << again.output;
   EXPECT_EQ(readFile(d / "fits.csv"), before);
+}
+
+// The line before the first sample: how each sample's lanes are spread over threads, or which --set
+// would use the cores the samples leave idle; nothing when every core has a sample.
+TEST(Cli, ThreadsPlanNamesTheThreadsOrTheSettingThatWouldUseIdleCores) {
+  SweepProgress p;
+  p.total = 1;
+  p.jobs = 1;
+  p.cores = 2;
+  EXPECT_EQ(elaston::cli::threadsPlan(p, 1),
+            "note: 1 sample at a time leaves 1 of 2 cores idle; --set integration.lanes=2 would run each "
+            "sample on 2 threads (another trajectory: a run's result depends on its lanes, never on its "
+            "threads)");
+  p.threadsPerSample = 2;
+  EXPECT_EQ(elaston::cli::threadsPlan(p, 4), "each sample's 4 lanes (integration.lanes) run on 2 threads");
+  p.threadsPerSample = 1;
+  p.total = 8, p.jobs = 2, p.cores = 8;
+  EXPECT_NE(elaston::cli::threadsPlan(p, 1).find("2 samples at a time leave 6 of 8 cores idle; --set "
+                                                 "integration.lanes=4"),
+            std::string::npos);
+  p.cores = 2;
+  EXPECT_EQ(elaston::cli::threadsPlan(p, 1), "");  // every core has a sample
+  p.cores = 3;
+  EXPECT_EQ(elaston::cli::threadsPlan(p, 1), "");  // one idle core, no sample can take two
+  p.total = p.skipped = 8, p.jobs = 1, p.cores = 2;
+  EXPECT_EQ(elaston::cli::threadsPlan(p, 1), "");  // nothing runs: every sample read back
+
+  if (std::thread::hardware_concurrency() < 2) GTEST_SKIP() << "one core: no idle core to use";
+  TempDir d("lanes");
+  const Result r =
+      run("run --preset quick --set sweep.samples=1 --set sweep.pressureCount=1 --set "
+          "integration.lanes=2 --set outputs.image3d=false --set outputs.figures=false --out " +
+          d.path);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("each sample's 2 lanes (integration.lanes) run on 2 threads"), std::string::npos)
+      << r.output;
+  const CsvTable summary = parseCsv(readFile(d / "summary.csv"), "summary.csv");
+  ASSERT_EQ(summary.rows.size(), 1u);
+  EXPECT_EQ(summary.rows[0][static_cast<std::size_t>(summary.column("threads"))], "2");
 }
 
 TEST(Cli, BadExperimentFilesAreRefusedWithTheKey) {
@@ -300,6 +340,22 @@ TEST(Cli, FromStateContinuesBitForBit) {
   r = run("run --from " + (d / "cut/samples/p00_s00/state.h5") + " --set material.kn=5 --out " + (d / "x"));
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("tolerances"), std::string::npos) << r.output;
+
+  // A 2-lane sample continues on the cores it finds (2 threads where there are 2) to the same bits.
+  const std::string lanes = small + " --set integration.lanes=2";
+  r = run("run --preset paper" + lanes + " --set tolerances.maxSteps=1000 --out " + (d / "cut2") +
+          " --quiet");
+  ASSERT_TRUE(fileExists(d / "cut2/samples/p00_s00/state.h5")) << r.output;
+  r = run("run --from " + (d / "cut2/samples/p00_s00/state.h5") +
+          " --set tolerances.maxSteps=2000000 --out " + (d / "cont2") + " --set outputs.image3d=false");
+  ASSERT_EQ(r.status, 0) << r.output;
+  if (std::thread::hardware_concurrency() >= 2)
+    EXPECT_NE(r.output.find("its 2 lanes (integration.lanes) run on 2 threads"), std::string::npos)
+        << r.output;
+  r = run("run --preset paper" + lanes + " --out " + (d / "straight2") + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(readFile(d / "cont2/samples/p00_s00/elastons.csv"),
+            readFile(d / "straight2/samples/p00_s00/elastons.csv"));
 }
 
 TEST(Cli, CorruptOrForeignStateFileIsRefused) {

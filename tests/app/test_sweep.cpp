@@ -99,6 +99,69 @@ TEST(Sweep, OneAndTwoJobsGiveIdenticalSummaries) {
   EXPECT_EQ(readFile(d1 / "fits.csv"), readFile(d2 / "fits.csv"));
 }
 
+// Cores that no sample takes run each sample's lanes on threads of their own. The plan gives a sample
+// min(lanes, cores / jobs) threads; the pool is installed (each record says how many threads ran it),
+// and the results are those of the same lanes on one thread, to the bit.
+TEST(Sweep, IdleCoresRunEachSamplesLanesWithTheSameResults) {
+  EXPECT_EQ(threadsPerSample(1, 1, 2), 1);  // one lane: no work to share
+  EXPECT_EQ(threadsPerSample(2, 1, 2), 2);
+  EXPECT_EQ(threadsPerSample(2, 2, 2), 1);  // every core has a sample
+  EXPECT_EQ(threadsPerSample(4, 1, 2), 2);  // no more threads than cores
+  EXPECT_EQ(threadsPerSample(2, 1, 8), 2);  // ... nor than lanes
+  EXPECT_EQ(threadsPerSample(8, 3, 8), 2);  // 8 cores / 3 samples: 2 threads each, 2 cores left
+  EXPECT_EQ(threadsPerSample(0, 1, 2), 1);
+  EXPECT_EQ(threadsPerSample(2, 0, 2), 1);
+
+  Experiment e = smallExperiment();
+  e.config.integration.lanes = 2;
+  TempDir d1("lanes_serial"), d2("lanes_threads");
+  SweepOptions serial, threaded;
+  serial.jobs = threaded.jobs = 1;
+  serial.cores = 1;
+  threaded.cores = 2;
+  const SweepResult r1 = runSweep(e, d1.path, serial);
+  const SweepResult r2 = runSweep(e, d2.path, threaded);
+  EXPECT_EQ(r1.jobs, 1);
+  EXPECT_EQ(r1.threadsPerSample, 1);
+  EXPECT_EQ(r2.threadsPerSample, 2);
+  ASSERT_EQ(r1.records.size(), 4u);
+  ASSERT_EQ(r2.records.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_TRUE(r2.records[i].converged) << r2.records[i].task.id << " " << r2.records[i].message;
+    EXPECT_EQ(r1.records[i].threads, 1);
+    EXPECT_EQ(r2.records[i].threads, 2) << "the pool was not installed";
+    EXPECT_EQ(r1.records[i].stateHash, r2.records[i].stateHash) << r1.records[i].task.id;
+    EXPECT_EQ(r1.records[i].energies, r2.records[i].energies);
+  }
+  const std::string id = r2.records[0].task.id;
+  EXPECT_EQ(readSampleRecord(d2 / ("samples/" + id + "/result.json")).threads, 2);
+  // A result.json written before threads were recorded comes from a sample that ran on one thread.
+  std::string old = readFile(d2 / ("samples/" + id + "/result.json"));
+  const auto at = old.find("\"threads\"");
+  ASSERT_NE(at, std::string::npos);
+  old.erase(at, old.find(',', at) - at + 1);  // compact JSON: the key, its value and the comma
+  std::ofstream(d2 / "old.json") << old;
+  EXPECT_EQ(readSampleRecord(d2 / "old.json").threads, 1);
+  finish(e, d2.path, r2);
+  const CsvTable t = parseCsv(readFile(d2 / "summary.csv"), "summary.csv");
+  const int c = t.column("threads");
+  ASSERT_GE(c, 0);
+  for (auto& row : t.rows) EXPECT_EQ(row[static_cast<std::size_t>(c)], "2");
+  EXPECT_NE(readFile(d2 / "report.html").find("(each sample's lanes on up to 2 threads)"), std::string::npos);
+
+  // Every core has a sample: no pool, one thread each, as before.
+  TempDir d3("lanes_busy");
+  SweepOptions busy;
+  busy.jobs = 2;
+  busy.cores = 2;
+  const SweepResult r3 = runSweep(e, d3.path, busy);
+  EXPECT_EQ(r3.threadsPerSample, 1);
+  for (std::size_t i = 0; i < r3.records.size(); ++i) {
+    EXPECT_EQ(r3.records[i].threads, 1);
+    EXPECT_EQ(r3.records[i].stateHash, r1.records[i].stateHash);
+  }
+}
+
 TEST(Sweep, SameLatticeAtEveryPressure) {
   const auto tasks = planSweep(smallExperiment());
   ASSERT_EQ(tasks.size(), 4u);

@@ -57,6 +57,8 @@ class Simulation {
 
   /// Parallelism is injected; nullptr means serial. The executor must outlive the simulation.
   void setExecutor(Executor* executor);
+  /// Threads of the injected executor (1 when serial): what ran the lanes, for the record.
+  int executorThreads() const { return exec_ ? exec_->threads() : 1; }
 
   /// Advances up to n steps; stops early (and rolls back to the last good state) on a blow-up.
   RunResult advance(std::int64_t n);
