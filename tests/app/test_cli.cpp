@@ -349,9 +349,10 @@ TEST(Cli, FromStateContinuesBitForBit) {
   r = run("run --from " + (d / "cut2/samples/p00_s00/state.h5") +
           " --set tolerances.maxSteps=2000000 --out " + (d / "cont2") + " --set outputs.image3d=false");
   ASSERT_EQ(r.status, 0) << r.output;
-  if (std::thread::hardware_concurrency() >= 2)
+  if (std::thread::hardware_concurrency() >= 2) {
     EXPECT_NE(r.output.find("its 2 lanes (integration.lanes) run on 2 threads"), std::string::npos)
         << r.output;
+  }
   r = run("run --preset paper" + lanes + " --out " + (d / "straight2") + " --quiet");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(readFile(d / "cont2/samples/p00_s00/elastons.csv"),
