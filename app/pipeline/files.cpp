@@ -1,6 +1,7 @@
 #include "pipeline/files.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -77,17 +78,38 @@ bool fileExists(const std::string& path) {
   return fs::is_regular_file(path, ec);
 }
 
-std::size_t removeTemporaries(const std::string& dir) {
+std::size_t removeTemporaries(const std::string& dir, const std::string& skip) {
   std::size_t n = 0;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return 0;
+  const fs::path skipped = skip.empty() ? fs::path() : fs::path(dir) / skip;
   for (auto it = fs::recursive_directory_iterator(dir, ec); it != fs::recursive_directory_iterator(); ++it) {
+    if (!skip.empty() && it->is_directory() && it->path() == skipped) {
+      it.disable_recursion_pending();
+      continue;
+    }
     if (it->is_regular_file() && it->path().extension() == ".tmp") {
       fs::remove(it->path(), ec);
       ++n;
     }
   }
   return n;
+}
+
+DirectoryLock::DirectoryLock(const std::string& dir) {
+  const std::string path = dir + "/.elaston.lock";
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw PipelineError("cannot create the lock file '" + path + "': " + std::strerror(errno));
+  while (::flock(fd_, LOCK_EX) != 0) {
+    if (errno == EINTR) continue;
+    const std::string why = std::strerror(errno);
+    ::close(fd_);
+    throw PipelineError("cannot lock '" + path + "': " + why);
+  }
+}
+
+DirectoryLock::~DirectoryLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing the only descriptor releases the lock
 }
 
 int CsvTable::column(const std::string& name) const {

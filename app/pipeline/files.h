@@ -21,8 +21,24 @@ std::string readFile(const std::string& path);
 bool fileExists(const std::string& path);
 /// The temporary name used for `path` (ends in ".tmp"); left-over temporaries are removed on resume.
 std::string temporaryName(const std::string& path);
-/// Removes `*.tmp` files under dir (recursively): leftovers of an interrupted run.
-std::size_t removeTemporaries(const std::string& dir);
+/// Removes `*.tmp` files under dir (recursively): leftovers of an interrupted run. `skip`: a directory
+/// under dir whose files are left (another process may be writing there).
+std::size_t removeTemporaries(const std::string& dir, const std::string& skip = "");
+
+/// An exclusive lock on dir/.elaston.lock (flock), held until destroyed. The shards of one sweep
+/// (elaston run --shard) take it to write the study's own files (experiment.json, summary.csv, ...)
+/// one at a time; a second lock on the same directory, in this process or another, waits. Throws
+/// PipelineError naming the file if it cannot be created.
+class DirectoryLock {
+ public:
+  explicit DirectoryLock(const std::string& dir);
+  ~DirectoryLock();
+  DirectoryLock(const DirectoryLock&) = delete;
+  DirectoryLock& operator=(const DirectoryLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
 
 /// A CSV table read back: header and rows of cells. Quoted cells ("a,b", "say ""hi""") are supported.
 struct CsvTable {

@@ -11,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -202,9 +203,26 @@ int threadsPerSample(int lanes, int jobs, int cores) {
 
 SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOptions& options) {
   e.validate();
+  const int shards = options.shardCount;
+  if (shards < 1 || shards > kMaxShards || options.shardIndex < 0 || options.shardIndex >= shards)
+    throw PipelineError(
+        "shard " + std::to_string(options.shardIndex + 1) + "/" + std::to_string(shards) +
+        " is out of range: accepted I/N with integers 1 <= I <= N <= " + std::to_string(kMaxShards));
+  auto mine = [&](std::size_t i) {
+    return static_cast<int>(i % static_cast<std::size_t>(shards)) == options.shardIndex;
+  };
   makeDirectories(dir);
   makeDirectories(dir + "/samples");
-  removeTemporaries(dir);
+  const auto tasks = planSweep(e);
+  // The study's own files are written under the lock, so shards that start together do not meet.
+  std::optional<DirectoryLock> lock(std::in_place, dir);
+  if (shards == 1) {
+    removeTemporaries(dir);
+  } else {  // another shard may be writing its samples' files: only this shard's leftovers go
+    removeTemporaries(dir, "samples");
+    for (std::size_t i = 0; i < tasks.size(); ++i)
+      if (mine(i)) removeTemporaries(dir + "/samples/" + tasks[i].id);
+  }
   const std::string expPath = dir + "/experiment.json";
   if (fileExists(expPath)) {
     const Experiment old = parseExperiment(readFile(expPath), Experiment{}, expPath);
@@ -217,8 +235,7 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
     }
   }
   writeFileAtomic(expPath, toJson(e));
-
-  const auto tasks = planSweep(e);
+  lock.reset();
   SweepResult result;
   std::vector<std::optional<SampleRecord>> records(tasks.size());
   std::vector<std::size_t> todo;
@@ -227,7 +244,7 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
     if (fileExists(path)) {
       records[i] = readSampleRecord(path);
       ++result.skipped;
-    } else {
+    } else if (mine(i)) {
       todo.push_back(i);
     }
   }
@@ -249,7 +266,7 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
 
   std::mutex m;
   SweepProgress prog;
-  prog.total = tasks.size();
+  prog.total = result.skipped + todo.size();  // tasks.size() without shards
   prog.skipped = result.skipped;
   prog.done = result.skipped;
   prog.jobs = jobs;
@@ -323,10 +340,13 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
       const auto g = static_cast<std::size_t>(t.pressureIndex);
       if (--toRun[g] > 0 || !options.extrasAsPressuresFinish || cancelled()) continue;
       std::vector<const SampleRecord*> group;  // complete: no worker writes these records any more
-      for (std::size_t j = 0; j < tasks.size(); ++j)
-        if (tasks[j].pressureIndex == t.pressureIndex && records[j] && records[j]->converged)
-          group.push_back(&*records[j]);
-      if (group.empty()) continue;
+      bool whole = true;                       // false: another shard's sample of this pressure is not in yet
+      for (std::size_t j = 0; j < tasks.size(); ++j) {
+        if (tasks[j].pressureIndex != t.pressureIndex) continue;
+        if (records[j] && records[j]->converged) group.push_back(&*records[j]);
+        if (!records[j] && !mine(j)) whole = false;
+      }
+      if (group.empty() || !whole) continue;
       lock.unlock();
       std::optional<PressureExtras> x;
       try {
@@ -343,6 +363,18 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
   worker();
   for (auto& th : threads) th.join();
   result.cancelled = cancelled();
+  if (shards > 1) {  // the other shards' samples that came in meanwhile
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      if (records[i] || mine(i)) continue;
+      const std::string path = dir + "/samples/" + tasks[i].id + "/result.json";
+      if (fileExists(path)) {
+        records[i] = readSampleRecord(path);
+        ++result.skipped;
+      } else {
+        ++result.missing;
+      }
+    }
+  }
   for (auto& r : records)
     if (r) result.records.push_back(std::move(*r));
   return result;

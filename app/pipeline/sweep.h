@@ -31,6 +31,10 @@ struct SweepOptions {
   /// Cores to plan for; 0: std::thread::hardware_concurrency(). Cores that no sample takes run the
   /// lanes of the samples (integration.lanes > 1) on threads of their own: see threadsPerSample().
   int cores = 0;
+  /// Runs only the tasks i (in planSweep order) with i % shardCount == shardIndex: the shards of one
+  /// sweep run at once on other machines or jobs into one DIR (elaston run --shard I/N, I = shardIndex +
+  /// 1). The other shards' samples found in DIR are read back, at the start and again at the end.
+  int shardIndex = 0, shardCount = 1;
   const std::atomic<bool>* cancel = nullptr;
   /// Called (serialised, from any thread) when a sample starts or finishes.
   std::function<void(const SweepProgress&)> progress;
@@ -46,6 +50,7 @@ struct SweepResult {
   bool cancelled = false;
   std::vector<std::string> errors;     ///< one line per failed sample (blew up, or an error writing it)
   std::vector<PressureExtras> extras;  ///< of the pressures finished during this run (any order)
+  std::size_t missing = 0;             ///< tasks of other shards with no result in DIR yet (0 without shards)
   int jobs = 0;                        ///< samples run at once (0: none ran)
   int threadsPerSample = 1;            ///< threads that ran each sample's lanes
 };
@@ -54,6 +59,9 @@ struct SweepResult {
 /// sample takes, shared out, and never more than the lanes (a lane is the unit of parallel work). The
 /// trajectory depends on the lanes only, so this choice never changes a result.
 int threadsPerSample(int lanes, int jobs, int cores);
+
+/// Largest shard count of a sweep (SweepOptions::shardCount, elaston run --shard I/N).
+inline constexpr int kMaxShards = 10000;
 
 /// Runs (or resumes) the sweep in `dir`. Throws PipelineError if dir cannot be written or holds the
 /// results of a different experiment (naming the first key that differs).

@@ -11,6 +11,7 @@
 #include <ostream>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include "elaston/stats/format.h"
 #include "parallel/thread_pool.h"
@@ -54,7 +55,7 @@ extern "C" void onInterrupt(int sig) {
 }
 
 const char* kRunHelp =
-    "usage: elaston run [FILE] [--preset NAME] [--set key=value]... --out DIR [--jobs N]\n"
+    "usage: elaston run [FILE] [--preset NAME] [--set key=value]... --out DIR [--jobs N] [--shard I/N]\n"
     "       elaston run --from STATE.h5 [--set tolerances.key=value]... --out DIR\n"
     "\n"
     "Runs an experiment: every (pressure, sample) of its sweep relaxed to static equilibrium, in parallel,\n"
@@ -66,6 +67,9 @@ const char* kRunHelp =
     "                    or --set sweep.pressures=[1,10,100]; `elaston keys` lists every key\n"
     "  --out DIR         output directory (created); running again on the same DIR resumes\n"
     "  --jobs N          samples run at once, [1, 256] (default: the number of cores)\n"
+    "  --shard I/N       run only shard I of N (1 <= I <= N <= 10000): the samples k with k % N == I - 1,\n"
+    "                    for N jobs or machines writing into one DIR at once; the last shard to finish\n"
+    "                    writes the summary, fits and report (or run again without --shard)\n"
     "  --from STATE.h5   continue one saved sample (samples/<id>/state.h5) bit for bit\n"
     "  --quiet           no progress output\n"
     "\n"
@@ -117,6 +121,19 @@ Experiment composeExperiment(const std::string& presetName, const std::string& f
   for (auto& s : sets) applySetting(e, s);
   e.validate();
   return e;
+}
+
+/// --shard I/N: shard I (from 1) of N, 1 <= I <= N <= kMaxShards. Returns {I - 1, N}.
+std::pair<int, int> parseShard(const std::string& v) {
+  const std::string accepted =
+      "accepted I/N with integers 1 <= I <= N <= " + std::to_string(pipeline::kMaxShards) + ", e.g. 2/8";
+  const auto slash = v.find('/');
+  long long i = 0, n = 0;
+  if (slash == std::string::npos || !parseInt(v.substr(0, slash), i) || !parseInt(v.substr(slash + 1), n))
+    throw PipelineError("--shard " + v + " is not of the form I/N: " + accepted);
+  if (n < 1 || n > pipeline::kMaxShards || i < 1 || i > n)
+    throw PipelineError("--shard " + v + " is out of range: " + accepted);
+  return {static_cast<int>(i - 1), static_cast<int>(n)};
 }
 
 /// --jobs N, [1, 256].
@@ -434,6 +451,15 @@ int finishStudy(const Experiment& e, const std::string& dir, const SweepResult& 
         << "; run the same command again to resume\n";
     return 130;
   }
+  if (sweep.missing > 0) {
+    // A shard done before the others: a summary now would describe part of the study.
+    out << "this shard ran " << sweep.ran << (sweep.ran == 1 ? " sample; " : " samples; ")
+        << sweep.records.size() << " of " << sweep.records.size() + sweep.missing + sweep.failed
+        << " samples are complete in " << dir
+        << ". The last shard to finish writes summary.csv, fits.csv and report.html (or run the same "
+           "command without --shard once the others are done)\n";
+    return sweep.failed > 0 ? 1 : 0;
+  }
   if (sweep.failed > 0) {
     // A sample with no result (it could not be built, or its files could not be written): a summary,
     // fits and report without it would describe another study. The old ones stay as they were.
@@ -443,6 +469,7 @@ int finishStudy(const Experiment& e, const std::string& dir, const SweepResult& 
         << " samples are complete. Fix the cause and run the same command again to resume\n";
     return 1;
   }
+  const DirectoryLock lock(dir);  // shards finishing together write the study's files one at a time
   StudyAnalysis a;
   try {
     a = analyseStudy(e, sweep.records, sweep.extras);
@@ -479,6 +506,7 @@ int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostr
   std::string file, presetName, outDir, from;
   std::vector<std::string> sets;
   int jobs = 0;
+  std::pair<int, int> shard{0, 1};
   bool quiet = false;
   for (std::size_t i = 1; i < a.size(); ++i) {
     const std::string& o = a[i];
@@ -499,6 +527,8 @@ int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostr
       outDir = value("--out");
     } else if (o == "--jobs" || o == "-j") {
       jobs = parseJobs(value("--jobs"));
+    } else if (o == "--shard") {
+      shard = parseShard(value("--shard"));
     } else if (o == "--from") {
       from = value("--from");
     } else if (o == "--quiet" || o == "-q") {
@@ -518,6 +548,7 @@ int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostr
     if (!file.empty() || !presetName.empty())
       throw PipelineError(
           "elaston run --from: the experiment comes from the state file; no FILE or --preset");
+    if (shard.second > 1) throw PipelineError("elaston run --from: one sample; --shard splits a sweep");
     refuseStudyDirectory(outDir, "elaston run --from (a new one-sample study)");
     LoadedState loaded = readStateFile(from);
     Experiment e = parseExperiment(loaded.meta.experimentJson, Experiment{}, from + " (its experiment)");
@@ -572,11 +603,17 @@ int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostr
   ProgressPrinter printer(err, quiet, e.config.integration.lanes);
   SweepOptions so;
   so.jobs = jobs;
+  so.shardIndex = shard.first;
+  so.shardCount = shard.second;
   so.cancel = &g_cancel;
   so.progress = [&](const SweepProgress& p) { printer(p); };
   if (!quiet)
     err << "elaston " ELASTON_VERSION ": experiment '" << e.name << "', " << e.pressures().size()
-        << " pressures x " << e.sweep.samples << " samples -> " << outDir << "\n";
+        << " pressures x " << e.sweep.samples << " samples"
+        << (shard.second > 1
+                ? ", shard " + std::to_string(shard.first + 1) + "/" + std::to_string(shard.second)
+                : std::string())
+        << " -> " << outDir << "\n";
   const SweepResult sweep = runSweep(e, outDir, so);
   return finishStudy(e, outDir, sweep, sv, out, err);
 }

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <thread>
@@ -58,6 +59,20 @@ std::size_t distinctColours(const QImage& img) {
   return c.size();
 }
 }  // namespace
+
+/// CSV text without one column.
+std::string withoutColumn(const std::string& csv, const std::string& name) {
+  const CsvTable t = parseCsv(csv, name);
+  const int c = t.column(name);
+  EXPECT_GE(c, 0) << name;
+  std::string out;
+  for (auto& row : t.rows) {
+    for (std::size_t i = 0; i < row.size(); ++i)
+      if (static_cast<int>(i) != c) out += row[i] + ",";
+    out += "\n";
+  }
+  return out;
+}
 
 TEST(Cli, QuickPresetWritesEveryOutput) {
   TempDir d("quick");
@@ -192,6 +207,46 @@ TEST(Cli, ThreadsPlanNamesTheThreadsOrTheSettingThatWouldUseIdleCores) {
   const CsvTable summary = parseCsv(readFile(d / "summary.csv"), "summary.csv");
   ASSERT_EQ(summary.rows.size(), 1u);
   EXPECT_EQ(summary.rows[0][static_cast<std::size_t>(summary.column("threads"))], "2");
+}
+
+// Shards started at once into one DIR (as an array job would): whichever finishes last writes the
+// summary, the same as one run's; a shard that finishes first says what is still to come.
+TEST(Cli, ShardsRunAtOnceIntoOneDirectoryGiveTheWholeStudy) {
+  TempDir d("shards");
+  const std::string common =
+      " --preset quick --set outputs.image3d=false --set outputs.figures=false --jobs 1";
+  auto shard = [&](const char* which, const char* log) {
+    return "TSAN_OPTIONS=ignore_noninstrumented_modules=1:halt_on_error=1 " + std::string(ELASTON_BIN) +
+           " run" + common + " --shard " + which + " --out " + (d / "split") + " > " + (d / log) + " 2>&1";
+  };
+  const std::string both = "(" + shard("1/2", "a.log") + ") & (" + shard("2/2", "b.log") + ") & wait";
+  ASSERT_EQ(std::system(both.c_str()), 0) << both;
+  const std::string logs = readFile(d / "a.log") + readFile(d / "b.log");
+  EXPECT_NE(logs.find("wrote " + (d / "split") + "/report.html"), std::string::npos) << logs;
+  Result r = run("run" + common + " --out " + (d / "whole"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(withoutColumn(readFile(d / "split/summary.csv"), "wall_seconds"),
+            withoutColumn(readFile(d / "whole/summary.csv"), "wall_seconds"));
+  EXPECT_EQ(readFile(d / "split/fits.csv"), readFile(d / "whole/fits.csv"));
+
+  // One shard alone: its half, and no summary.
+  r = run("run" + common + " --shard 1/3 --out " + (d / "third"));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("this shard ran 2 samples; 2 of 6 samples are complete in " + (d / "third")),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fileExists(d / "third/summary.csv"));
+  for (const char* bad : {"0/2", "3/2", "1/10001", "1", "a/2", "1/2/3"}) {
+    r = run("run" + common + " --shard " + bad + " --out " + (d / "bad"));
+    EXPECT_EQ(r.status, 1) << bad;
+    EXPECT_NE(r.output.find(std::string("--shard ") + bad), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("accepted I/N with integers 1 <= I <= N <= 10000"), std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fileExists(d / "bad")) << bad;
+  }
+  r = run("run --from " + (d / "whole/samples/p00_s00/state.h5") + " --shard 1/2 --out " + (d / "from"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--shard splits a sweep"), std::string::npos) << r.output;
 }
 
 TEST(Cli, BadExperimentFilesAreRefusedWithTheKey) {

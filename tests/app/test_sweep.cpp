@@ -3,10 +3,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <thread>
+#include <utility>
 
 #include "app_test_support.h"
 #include "pipeline/analysis.h"
@@ -162,6 +166,60 @@ TEST(Sweep, IdleCoresRunEachSamplesLanesWithTheSameResults) {
   }
 }
 
+// Shards of one sweep into one DIR: each runs the tasks i with i % N == I - 1 and reads the others'
+// samples back; the results are those of one run, and a shard done first leaves the summary alone.
+TEST(Sweep, ShardsRunTheirOwnTasksAndTogetherGiveTheWholeSweep) {
+  const Experiment e = smallExperiment();
+  TempDir whole("shard_whole"), split("shard_split");
+  const SweepResult all = runSweep(e, whole.path, {});
+  SweepOptions first, second;
+  first.shardCount = second.shardCount = 2;
+  first.shardIndex = 0;
+  second.shardIndex = 1;
+  const SweepResult r1 = runSweep(e, split.path, first);
+  EXPECT_EQ(r1.ran, 2u);
+  EXPECT_EQ(r1.missing, 2u);
+  ASSERT_EQ(r1.records.size(), 2u);
+  EXPECT_EQ(r1.records[0].task.id, "p00_s00");  // tasks 0 and 2 of p00_s00, p00_s01, p01_s00, p01_s01
+  EXPECT_EQ(r1.records[1].task.id, "p01_s00");
+  EXPECT_TRUE(r1.extras.empty()) << "no pressure is whole yet";
+  EXPECT_FALSE(fileExists(split / "samples/p00_s01/result.json"));
+  const SweepResult r2 = runSweep(e, split.path, second);
+  EXPECT_EQ(r2.ran, 2u);
+  EXPECT_EQ(r2.skipped, 2u);
+  EXPECT_EQ(r2.missing, 0u);
+  EXPECT_EQ(r2.extras.size(), 2u) << "each pressure was whole when this shard's sample of it finished";
+  ASSERT_EQ(r2.records.size(), all.records.size());
+  for (std::size_t i = 0; i < all.records.size(); ++i) {
+    EXPECT_EQ(r2.records[i].task.id, all.records[i].task.id);
+    EXPECT_EQ(r2.records[i].stateHash, all.records[i].stateHash) << all.records[i].task.id;
+  }
+  finish(e, whole.path, all);
+  finish(e, split.path, r2);
+  EXPECT_EQ(summaryWithoutTiming(split.path), summaryWithoutTiming(whole.path));
+  EXPECT_EQ(readFile(split / "fits.csv"), readFile(whole / "fits.csv"));
+  // Running a shard again runs nothing: its samples are there.
+  EXPECT_EQ(runSweep(e, split.path, first).ran, 0u);
+
+  for (auto [index, count] :
+       {std::pair{2, 2}, std::pair{-1, 2}, std::pair{0, 0}, std::pair{0, kMaxShards + 1}}) {
+    SweepOptions bad;
+    bad.shardIndex = index;
+    bad.shardCount = count;
+    TempDir d("shard_bad");
+    try {
+      runSweep(e, d.path, bad);
+      ADD_FAILURE() << index << "/" << count << " accepted";
+    } catch (const PipelineError& ex) {
+      EXPECT_NE(
+          std::string(ex.what()).find("is out of range: accepted I/N with integers 1 <= I <= N <= 10000"),
+          std::string::npos)
+          << ex.what();
+    }
+    EXPECT_FALSE(fileExists(d / "experiment.json"));
+  }
+}
+
 TEST(Sweep, SameLatticeAtEveryPressure) {
   const auto tasks = planSweep(smallExperiment());
   ASSERT_EQ(tasks.size(), 4u);
@@ -282,6 +340,34 @@ TEST(Sweep, SavedSampleContinuesBitForBit) {
   EXPECT_EQ(resumed.simulation().state().step, straight.simulation().state().step);
   EXPECT_EQ(resumed.simulation().stateHash(), straight.simulation().stateHash());
   EXPECT_EQ(resumed.record().energies, straight.record().energies);
+}
+
+// The lock the shards write the study's files under: a second holder waits until the first lets go.
+TEST(Files, DirectoryLockExcludesASecondHolderUntilReleased) {
+  TempDir d("lock");
+  std::atomic<int> stage{0};
+  std::thread other;
+  {
+    const DirectoryLock held(d.path);
+    other = std::thread([&] {
+      const DirectoryLock mine(d.path);  // a second open file description: flock excludes it
+      stage.store(stage.load() == 1 ? 2 : -1);
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    EXPECT_EQ(stage.load(), 0) << "the second lock was taken while the first was held";
+    stage.store(1);
+  }
+  other.join();
+  EXPECT_EQ(stage.load(), 2);
+  EXPECT_TRUE(fileExists(d / ".elaston.lock"));
+  try {
+    const DirectoryLock none(d / "no/such/dir");
+    FAIL() << "expected an error";
+  } catch (const PipelineError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot create the lock file '" + (d / "no/such/dir/.elaston.lock")),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Files, AtomicWriteLeavesTheOldFileOnFailure) {
