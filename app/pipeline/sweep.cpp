@@ -215,7 +215,7 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
   makeDirectories(dir + "/samples");
   const auto tasks = planSweep(e);
   // The study's own files are written under the lock, so shards that start together do not meet.
-  std::optional<DirectoryLock> lock(std::in_place, dir);
+  std::optional<DirectoryLock> studyLock(std::in_place, dir);
   if (shards == 1) {
     removeTemporaries(dir);
   } else {  // another shard may be writing its samples' files: only this shard's leftovers go
@@ -235,7 +235,7 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
     }
   }
   writeFileAtomic(expPath, toJson(e));
-  lock.reset();
+  studyLock.reset();
   SweepResult result;
   std::vector<std::optional<SampleRecord>> records(tasks.size());
   std::vector<std::size_t> todo;
