@@ -7,7 +7,10 @@
 #include <filesystem>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "pipeline/experiment.h"
+#include "pipeline/files.h"
 
 namespace elaston::testing {
 
@@ -37,6 +40,20 @@ inline pipeline::Experiment smallExperiment() {
   e.sweep.samples = 2;
   e.outputs.bootstrapReplicas = 0;
   return e;
+}
+
+/// CSV text (a summary.csv) without one column, e.g. the timing that differs between equal runs.
+inline std::string withoutColumn(const std::string& csv, const std::string& name) {
+  const pipeline::CsvTable t = pipeline::parseCsv(csv, name);
+  const int c = t.column(name);
+  EXPECT_GE(c, 0) << name;
+  std::string out;
+  for (auto& row : t.rows) {
+    for (std::size_t i = 0; i < row.size(); ++i)
+      if (static_cast<int>(i) != c) out += row[i] + ",";
+    out += "\n";
+  }
+  return out;
 }
 
 }  // namespace elaston::testing

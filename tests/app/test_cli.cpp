@@ -21,6 +21,7 @@
 
 using namespace elaston::pipeline;
 using elaston::testing::TempDir;
+using elaston::testing::withoutColumn;
 namespace fs = std::filesystem;
 
 namespace {
@@ -59,20 +60,6 @@ std::size_t distinctColours(const QImage& img) {
   return c.size();
 }
 }  // namespace
-
-/// CSV text without one column.
-std::string withoutColumn(const std::string& csv, const std::string& name) {
-  const CsvTable t = parseCsv(csv, name);
-  const int c = t.column(name);
-  EXPECT_GE(c, 0) << name;
-  std::string out;
-  for (auto& row : t.rows) {
-    for (std::size_t i = 0; i < row.size(); ++i)
-      if (static_cast<int>(i) != c) out += row[i] + ",";
-    out += "\n";
-  }
-  return out;
-}
 
 TEST(Cli, QuickPresetWritesEveryOutput) {
   TempDir d("quick");

@@ -27,16 +27,7 @@ using elaston::testing::TempDir;
 namespace {
 /// summary.csv without the timing column.
 std::string summaryWithoutTiming(const std::string& dir) {
-  const CsvTable t = parseCsv(readFile(dir + "/summary.csv"), "summary.csv");
-  const int w = t.column("wall_seconds");
-  EXPECT_GE(w, 0);
-  std::string s;
-  for (auto& row : t.rows) {
-    for (std::size_t i = 0; i < row.size(); ++i)
-      if (static_cast<int>(i) != w) s += row[i] + ",";
-    s += "\n";
-  }
-  return s;
+  return elaston::testing::withoutColumn(readFile(dir + "/summary.csv"), "wall_seconds");
 }
 
 void finish(const Experiment& e, const std::string& dir, const SweepResult& r) {
