@@ -1,5 +1,9 @@
 #include "parallel/thread_pool.h"
 
+#include <sched.h>
+
+#include <algorithm>
+
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #define ELASTON_PAUSE() _mm_pause()
@@ -8,6 +12,15 @@
 #endif
 
 namespace elaston {
+
+int availableCores() {
+#if defined(__linux__)
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+#endif
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
 
 namespace {
 // Spin with pause for a few microseconds, then yield (so an oversubscribed machine, e.g. ctest -j2 with

@@ -20,6 +20,10 @@
 
 namespace elaston {
 
+/// The cores this process may run on: the CPUs of its affinity mask (taskset, a cluster job's
+/// allocation), which std::thread::hardware_concurrency() ignores (it counts the machine's). At least 1.
+int availableCores();
+
 class ThreadPool final : public Executor {
  public:
   explicit ThreadPool(int threads);

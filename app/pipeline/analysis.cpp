@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "elaston/stats/errors.h"
+#include "parallel/thread_pool.h"
 #include "statefile/state_file.h"
 
 namespace elaston::pipeline {
@@ -104,8 +105,7 @@ StudyAnalysis analyseStudy(const Experiment& e, const std::vector<SampleRecord>&
     for (std::size_t k = next++; k < todo.size(); k = next++)
       a.extras[todo[k]] = pressureExtras(e, groups[todo[k]]);
   };
-  const std::size_t threads =
-      std::min<std::size_t>(todo.size(), std::max(1u, std::thread::hardware_concurrency()));
+  const std::size_t threads = std::min<std::size_t>(todo.size(), static_cast<std::size_t>(availableCores()));
   std::vector<std::thread> pool;
   for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
   work();

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "elaston/stats/model_comparison.h"
+#include "parallel/thread_pool.h"
 #include "pipeline/files.h"
 #include "pipeline/sample_run.h"
 #include "statefile/state_file.h"
@@ -95,7 +96,7 @@ std::vector<SpeedRow> runSpeedStudy(const Experiment& base, const SpeedStudyOpti
       if (o.progress) o.progress(done, jobs.size());
     }
   };
-  const int nj = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int nj = o.jobs > 0 ? o.jobs : availableCores();
   std::vector<std::thread> threads;
   for (int i = 1; i < nj; ++i) threads.emplace_back(worker);
   worker();

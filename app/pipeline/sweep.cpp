@@ -249,8 +249,7 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
     }
   }
 
-  const int cores =
-      options.cores > 0 ? options.cores : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = options.cores > 0 ? options.cores : availableCores();
   int jobs = options.jobs > 0 ? options.jobs : cores;
   jobs = std::max(1, std::min<int>(jobs, static_cast<int>(todo.size())));
   const int threadsEach = threadsPerSample(e.config.integration.lanes, jobs, cores);

@@ -27,9 +27,9 @@ struct SweepProgress {
 };
 
 struct SweepOptions {
-  int jobs = 0;  ///< samples run at once; 0: the number of cores
-  /// Cores to plan for; 0: std::thread::hardware_concurrency(). Cores that no sample takes run the
-  /// lanes of the samples (integration.lanes > 1) on threads of their own: see threadsPerSample().
+  int jobs = 0;  ///< samples run at once; 0: the number of cores (availableCores())
+  /// Cores to plan for; 0: availableCores() (the CPUs this process may run on). Cores that no sample takes
+  /// run the lanes of the samples (integration.lanes > 1) on threads of their own: see threadsPerSample().
   int cores = 0;
   /// Runs only the tasks i (in planSweep order) with i % shardCount == shardIndex: the shards of one
   /// sweep run at once on other machines or jobs into one DIR (elaston run --shard I/N, I = shardIndex +

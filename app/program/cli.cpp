@@ -10,7 +10,6 @@
 #include <memory>
 #include <ostream>
 #include <sstream>
-#include <thread>
 #include <utility>
 
 #include "elaston/stats/format.h"
@@ -66,7 +65,8 @@ const char* kRunHelp =
     "  --set key=value   override one key after FILE (value in JSON syntax), e.g. --set material.kn=2e4\n"
     "                    or --set sweep.pressures=[1,10,100]; `elaston keys` lists every key\n"
     "  --out DIR         output directory (created); running again on the same DIR resumes\n"
-    "  --jobs N          samples run at once, [1, 256] (default: the number of cores); cores left over\n"
+    "  --jobs N          samples run at once, [1, 256] (default: the cores this process may use, its CPU\n"
+    "                    affinity: taskset, a cluster job's allocation); cores left over\n"
     "                    run each sample's lanes (--set integration.lanes=L) on threads\n"
     "  --shard I/N       run only shard I of N (1 <= I <= N <= 10000): the samples k with k % N == I - 1,\n"
     "                    for N jobs or machines writing into one DIR at once; the last shard to finish\n"
@@ -572,8 +572,7 @@ int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostr
     }
     SampleSession session(e, task, simulationFromState(loaded.state));
     const int lanes = session.simulation().config().integration.lanes;
-    const int threads =
-        threadsPerSample(lanes, 1, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    const int threads = threadsPerSample(lanes, 1, availableCores());
     std::unique_ptr<ThreadPool> pool;
     if (threads > 1) {
       pool = std::make_unique<ThreadPool>(threads);

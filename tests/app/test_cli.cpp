@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "app_test_support.h"
+#include "parallel/thread_pool.h"
 #include "pipeline/files.h"
 #include "program/cli.h"
 
@@ -182,7 +183,7 @@ TEST(Cli, ThreadsPlanNamesTheThreadsOrTheSettingThatWouldUseIdleCores) {
   p.total = p.skipped = 8, p.jobs = 1, p.cores = 2;
   EXPECT_EQ(elaston::cli::threadsPlan(p, 1), "");  // nothing runs: every sample read back
 
-  if (std::thread::hardware_concurrency() < 2) GTEST_SKIP() << "one core: no idle core to use";
+  if (elaston::availableCores() < 2) GTEST_SKIP() << "one core: no idle core to use";
   TempDir d("lanes");
   const Result r =
       run("run --preset quick --set sweep.samples=1 --set sweep.pressureCount=1 --set "
@@ -391,7 +392,7 @@ TEST(Cli, FromStateContinuesBitForBit) {
   r = run("run --from " + (d / "cut2/samples/p00_s00/state.h5") +
           " --set tolerances.maxSteps=2000000 --out " + (d / "cont2") + " --set outputs.image3d=false");
   ASSERT_EQ(r.status, 0) << r.output;
-  if (std::thread::hardware_concurrency() >= 2) {
+  if (elaston::availableCores() >= 2) {
     EXPECT_NE(r.output.find("its 2 lanes (integration.lanes) run on 2 threads"), std::string::npos)
         << r.output;
   }

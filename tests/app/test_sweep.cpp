@@ -1,6 +1,7 @@
 // Sweeps: parallel runs give the same results as serial ones, an interrupted sweep resumes to the same
 // results, a saved sample continues bit for bit, and files are never half-written.
 #include <gtest/gtest.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -13,6 +14,7 @@
 #include <utility>
 
 #include "app_test_support.h"
+#include "parallel/thread_pool.h"
 #include "pipeline/analysis.h"
 #include "pipeline/files.h"
 #include "pipeline/outputs.h"
@@ -155,6 +157,32 @@ TEST(Sweep, IdleCoresRunEachSamplesLanesWithTheSameResults) {
     EXPECT_EQ(r3.records[i].threads, 1);
     EXPECT_EQ(r3.records[i].stateHash, r1.records[i].stateHash);
   }
+}
+
+// "The number of cores" is the CPUs this process may run on (taskset, a cluster job's allocation), not
+// the machine's: on one allowed CPU a sweep runs one sample at a time, and a 2-lane sample on one thread.
+TEST(Sweep, TheCoresAreThoseOfTheAffinityMask) {
+  cpu_set_t saved;
+  ASSERT_EQ(::sched_getaffinity(0, sizeof saved, &saved), 0);
+  EXPECT_EQ(availableCores(), CPU_COUNT(&saved));
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  for (int c = 0; c < CPU_SETSIZE; ++c)
+    if (CPU_ISSET(c, &saved)) {
+      CPU_SET(c, &one);
+      break;
+    }
+  ASSERT_EQ(::sched_setaffinity(0, sizeof one, &one), 0);
+  const int cores = availableCores();
+  Experiment e = smallExperiment();
+  e.config.integration.lanes = 2;
+  TempDir d("affinity");
+  const SweepResult r = runSweep(e, d.path, {});
+  ASSERT_EQ(::sched_setaffinity(0, sizeof saved, &saved), 0);
+  EXPECT_EQ(cores, 1);
+  EXPECT_EQ(r.jobs, 1);
+  EXPECT_EQ(r.threadsPerSample, 1);
+  EXPECT_EQ(availableCores(), CPU_COUNT(&saved));
 }
 
 // Shards of one sweep into one DIR: each runs the tasks i with i % N == I - 1 and reads the others'

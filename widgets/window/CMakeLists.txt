@@ -13,4 +13,4 @@ add_library(elaston_window STATIC
 target_include_directories(elaston_window PUBLIC ${PROJECT_SOURCE_DIR}/widgets)
 target_link_libraries(elaston_window
   PUBLIC elaston_pipeline elaston_charts elaston_view3d Qt6::Widgets
-  PRIVATE elaston_warnings)
+  PRIVATE elaston_parallel elaston_warnings)

@@ -36,7 +36,6 @@
 #include <QVBoxLayout>
 #include <cmath>
 #include <exception>
-#include <thread>
 
 #include "charts/chart_style.h"
 #include "charts/fit_curves.h"
@@ -48,6 +47,7 @@
 #include "elaston/view3d/display.h"
 #include "elaston/view3d/force_network_view.h"
 #include "elaston/view3d/render_png.h"
+#include "parallel/thread_pool.h"
 #include "pipeline/files.h"
 #include "pipeline/outputs.h"
 #include "statefile/state_file.h"
@@ -1344,7 +1344,7 @@ void MainWindow::sweepDialog() {
   samples->setRange(1, 10000);
   samples->setValue(base.sweep.samples);
   auto* jobs = new QSpinBox(&dlg);
-  jobs->setRange(1, std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+  jobs->setRange(1, availableCores());
   jobs->setValue(jobs->maximum());
   auto* boots = new QSpinBox(&dlg);
   boots->setRange(0, 100000);
