@@ -293,7 +293,7 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
     // One pool per worker, reused by its samples one after another (a pool serves one simulation at a
     // time); each session is destroyed before the pool.
     std::unique_ptr<ThreadPool> pool;
-    if (threadsEach > 1) pool = std::make_unique<ThreadPool>(threadsEach);
+    if (threadsEach > 1 && !todo.empty()) pool = std::make_unique<ThreadPool>(threadsEach);
     while (true) {
       std::size_t i;
       {
