@@ -731,7 +731,7 @@ int keysCommand(const std::vector<std::string>& a, std::ostream& out) {
 }
 }  // namespace
 
-// (cli.h)
+// The threads line before the first sample (declared and described in cli.h).
 std::string threadsPlan(const pipeline::SweepProgress& p, int lanes) {
   if (p.total <= p.skipped) return "";
   if (p.threadsPerSample > 1)
