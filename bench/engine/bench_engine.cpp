@@ -40,6 +40,10 @@ struct Options {
   bool doThroughput = true, doRelaxation = true;
   int lanes =
       1;  ///< relaxation runs: force-loop lanes, each on its own thread (the trajectory depends on it)
+  double skin = IntegrationParams{}.skin;             ///< relaxation runs: Verlet skin in mean diameters
+  bool books = IntegrationParams{}.exactEnergyBooks;  ///< relaxation runs: exact energy books
+  double rampTau = 0;   ///< relaxation runs: pressure ramp time in units of sqrt(m / (p d))
+  double wallZeta = 0;  ///< relaxation runs: walls.dampingRatio
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -177,6 +181,10 @@ void relaxation(const Options& opt) {
       c.relaxation.method = m;
       c.tolerances.maxSteps = opt.smoke ? 20000 : 1500000;
       c.integration.lanes = opt.lanes;
+      c.integration.skin = opt.skin;
+      c.integration.exactEnergyBooks = opt.books;
+      c.walls.dampingRatio = opt.wallZeta;
+      c.walls.rampTime = opt.rampTau * std::sqrt(c.material.density * M_PI / 6 / p);
       Simulation sim(sample, c, static_cast<std::uint64_t>(seed));
       if (opt.lanes > 1) sim.setExecutor(&pool);
       r = sim.relax();
@@ -272,10 +280,25 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "--lanes %d is out of range: accepted [1, 64]\n", opt.lanes);
         return 2;
       }
+    } else if (a == "--skin") {
+      opt.skin = std::atof(next().c_str());
+      if (!(opt.skin > 0 && opt.skin <= 2)) {
+        std::fprintf(stderr, "--skin %g is out of range: accepted (0, 2]\n", opt.skin);
+        return 2;
+      }
+    } else if (a == "--ramp") {
+      opt.rampTau = std::atof(next().c_str());
+    } else if (a == "--wall-zeta") {
+      opt.wallZeta = std::atof(next().c_str());
+    } else if (a == "--no-books") {
+      opt.books = false;
     } else if (a == "--help") {
       std::printf(
           "usage: bench_engine [--smoke] [--sizes N,..] [--methods fire,fire2,local,viscous,dashpot]"
-          " [--pressures pR/Kn,..] [--seeds K] [--lanes L] [--only throughput|relaxation]\n");
+          " [--pressures pR/Kn,..] [--seeds K] [--lanes L] [--only throughput|relaxation]\n"
+          "  relaxation runs only: [--skin S] (Verlet skin, diameters) [--no-books] (no exact energy\n"
+          "  books) [--ramp T] (pressure ramp over T sqrt(m / (p d))) [--wall-zeta Z] "
+          "(walls.dampingRatio)\n");
       return 0;
     } else {
       std::fprintf(stderr, "unknown option %s (see --help)\n", a.c_str());

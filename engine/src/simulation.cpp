@@ -162,7 +162,10 @@ Simulation::Simulation(const Sample& sample, const SimulationConfig& config, std
   double rMax = *std::max_element(sample.radii.begin(), sample.radii.end());
   std::vector<std::int32_t> perm;
   if (config.integration.sortSpheres)
-    perm = detail::cellOrder(sample.positions, 2 * rMax * (1 + config.integration.skin));
+    // Cells of 2.2 rMax whatever the skin: the order, and with it every sum and so the trajectory, is
+    // then independent of the skin (the lists' rows are sorted by index, and pairs that do not touch
+    // add +0.0), so the skin is a pure speed setting.
+    perm = detail::cellOrder(sample.positions, 2 * rMax * 1.1);
   else {
     perm.resize(N);
     for (std::size_t i = 0; i < N; ++i) perm[i] = static_cast<std::int32_t>(i);

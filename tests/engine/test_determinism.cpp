@@ -63,6 +63,33 @@ TEST(Determinism, HashDistinguishesDifferentRuns) {
   EXPECT_NE(a, runHash(s, relaxingConfig(2, 0.0, Relaxation::Fire2), nullptr, 2000));
 }
 
+// Proves: with one lane the Verlet skin is a pure speed setting. A tiny skin (a rebuild every step or
+// two) and a huge one (lists several diameters deep, rebuilt rarely) give the default's trajectory bit
+// for bit on a collapsing sample, frictionless and frictional: the lists never miss a contact (a missed
+// or late one changes the forces), their rows are sorted by index (so touching pairs add in the same
+// order) and pairs that do not touch add nothing. The sphere order is sorted on cells that do not
+// depend on the skin, else the sums would come in another order.
+TEST(Determinism, TheSkinChangesTheSpeedNotTheTrajectory) {
+  const Sample s = test::hcpCube(6, 0.8, 4);
+  for (double mu : {0.0, 0.5}) {
+    auto cfg = relaxingConfig(1, mu);
+    const std::uint64_t ref = runHash(s, cfg, nullptr, 3000);
+    for (double skin : {0.005, 0.03, 0.5, 2.0}) {
+      cfg.integration.skin = skin;
+      Simulation sim(s, cfg, 1);
+      ASSERT_EQ(sim.advance(3000).status, RunStatus::Running);
+      EXPECT_EQ(sim.stateHash(), ref) << "skin " << skin << ", mu = " << mu;
+      // The settings are far apart: 78-664 builds against 1 (measured).
+      if (skin == 0.005) {
+        EXPECT_GT(sim.state().list.builds, 50) << "mu = " << mu;
+      }
+      if (skin == 2.0) {
+        EXPECT_LE(sim.state().list.builds, 2) << "mu = " << mu;
+      }
+    }
+  }
+}
+
 struct RestoreCase {
   const char* name;
   Relaxation method;

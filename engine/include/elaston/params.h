@@ -107,7 +107,9 @@ struct IntegrationParams {
   /// growth of dt as well: beyond it strong dashpots make the explicit step gain energy.
   double dtFactor = 0.15;  ///< (0, 0.5]
   double dt = 0.0;         ///< fixed time step if > 0
-  double skin = 0.1;       ///< Verlet skin in mean diameters, (0, 2]
+  /// Verlet skin in mean diameters, (0, 2]. With one lane a pure speed setting: any skin gives the same
+  /// trajectory bit for bit (lanes > 1 balance their pairs over the list, so there it moves the sums).
+  double skin = 0.1;
   /// Number of lanes the force loop is split into. The result depends on lanes (a fixed parameter of a
   /// run) and never on the number of threads that execute them.
   int lanes = 1;  ///< [1, 64]
