@@ -283,6 +283,11 @@ const std::vector<Field>& registry() {
         EL_INT("sweep.pressureCount", sweep.pressureCount, "[1, 1000]", "pressures, spaced geometrically"));
     f.push_back(EL_INT("sweep.samples", sweep.samples, "[1, 10000]", "random samples per pressure"));
     f.push_back(EL_INT("sweep.seed", sweep.seed, "[0, 2^53]", "base seed of the lattice thinnings"));
+    // statistics
+    f.push_back(EL_NUM("statistics.wallLayer", statistics.wallLayer,
+                       "[0, half the sample's smallest side), in diameters",
+                       "leave out of the statistics the sphere-sphere contacts within this many diameters "
+                       "of a wall (0: every contact)"));
     // outputs
     f.push_back(EL_BOOL("outputs.elastons", outputs.elastons, "write samples/<id>/elastons.csv"));
     f.push_back(EL_BOOL("outputs.state", outputs.state, "write samples/<id>/state.h5"));
@@ -509,6 +514,14 @@ void Experiment::validate() const {
   }
   if (sweep.samples < 1 || sweep.samples > 10000)
     bad("sweep.samples", std::to_string(sweep.samples), "[1, 10000]");
+  {
+    const double half = 0.5 * std::min({sample.lx, sample.ly, sample.lz});
+    if (!(statistics.wallLayer >= 0) || !(statistics.wallLayer < half))
+      bad("statistics.wallLayer", numberText(statistics.wallLayer),
+          "[0, " + numberText(half) + ") diameters (less than half the smallest side of this " +
+              numberText(sample.lx) + " x " + numberText(sample.ly) + " x " + numberText(sample.lz) +
+              " box)");
+  }
   if (outputs.bootstrapReplicas < 0 || outputs.bootstrapReplicas > 100000)
     bad("outputs.bootstrapReplicas", std::to_string(outputs.bootstrapReplicas), "[0, 100000]");
   if (outputs.figureWidth < 200 || outputs.figureWidth > 8000)

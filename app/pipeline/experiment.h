@@ -36,6 +36,14 @@ struct OutputSpec {
   int figureWidth = 1000, figureHeight = 720;
 };
 
+/// Which contacts the statistics take (the fits, histograms, figures and per-sample means).
+struct StatisticsSpec {
+  /// Sphere-sphere contacts whose contact point lies within this many sample diameters of a wall are
+  /// left out: the statistics of the bulk, without the layer the walls order. 0: every sphere-sphere
+  /// contact (the letter's). [0, half the sample's smallest side).
+  double wallLayer = 0;
+};
+
 struct Experiment {
   std::string name = "custom";
   SampleSpec sample;  ///< sample.seed is not used: the sweep derives one per sample
@@ -43,6 +51,7 @@ struct Experiment {
   /// Principal stresses are pressure * stressRatio (true triaxial); {1,1,1}: hydrostatic.
   std::array<double, 3> stressRatio{1.0, 1.0, 1.0};
   SweepSpec sweep;
+  StatisticsSpec statistics;
   OutputSpec outputs;
 
   /// The pressures of the sweep, ascending.

@@ -33,7 +33,8 @@ std::string summaryCsv(const std::vector<SampleRecord>& records, const StudyAnal
       if (s.index < a.used.size()) fits[a.used[s.index]] = &s;
   for (std::size_t i = 0; i < a.used.size(); ++i) work[a.used[i]] = a.sampleWork[i];
   std::string out =
-      "id,pressure,seed,spheres,contacts,wall_contacts,rattlers,steps,wall_seconds,threads,status,converged,"
+      "id,pressure,seed,spheres,contacts,wall_contacts,wall_layer_contacts,rattlers,steps,wall_seconds,"
+      "threads,status,converged,"
       "unbalanced_force,stress_error,kinetic_ratio,volume,packing_fraction,coordination,"
       "coordination_non_rattler,excess_coordination,work_W,mean_energy,mean_force,be_beta,be_beta_err,"
       "be_mu,be_mu_err,be_at_boundary,be_mu_lower95,mb_beta,mb_beta_err,gamma_shape,gamma_shape_err,"
@@ -46,16 +47,17 @@ std::string summaryCsv(const std::vector<SampleRecord>& records, const StudyAnal
     const auto& ga = ok ? f->ml.gamma : stats::GammaMlFit{};
     out += csvCell(r.task.id) + "," + exact(r.task.pressure) + "," + std::to_string(r.task.seed) + "," +
            std::to_string(r.spheres) + "," + std::to_string(r.contacts) + "," +
-           std::to_string(r.wallContacts) + "," + std::to_string(r.rattlers) + "," + std::to_string(r.steps) +
-           "," + brief(r.wallSeconds) + "," + std::to_string(r.threads) + "," + r.status + "," +
-           (r.converged ? "1" : "0") + "," + exact(r.unbalancedForce) + "," + exact(r.stressError) + "," +
-           exact(r.kineticRatio) + "," + exact(r.volume) + "," + exact(r.packingFraction) + "," +
-           exact(r.coordination) + "," + exact(r.coordinationNonRattler) + "," + exact(r.excessCoordination) +
-           "," + exact(work.count(&r) ? work[&r] : kNaN) + "," + exact(r.meanEnergy) + "," +
-           exact(r.meanForce) + "," + exact(be.beta) + "," + exact(be.betaError) + "," + exact(be.mu) + "," +
-           exact(be.muError) + "," + (be.atBoundary ? "1" : "0") + "," + exact(be.muLowerLimit95) + "," +
-           exact(mb.beta) + "," + exact(mb.betaError) + "," + exact(ga.shape) + "," + exact(ga.shapeError) +
-           "," + exact(ok ? aiccOf(f->ml, stats::ModelKind::BoseEinstein) : kNaN) + "," +
+           std::to_string(r.wallContacts) + "," + std::to_string(r.wallLayerContacts) + "," +
+           std::to_string(r.rattlers) + "," + std::to_string(r.steps) + "," + brief(r.wallSeconds) + "," +
+           std::to_string(r.threads) + "," + r.status + "," + (r.converged ? "1" : "0") + "," +
+           exact(r.unbalancedForce) + "," + exact(r.stressError) + "," + exact(r.kineticRatio) + "," +
+           exact(r.volume) + "," + exact(r.packingFraction) + "," + exact(r.coordination) + "," +
+           exact(r.coordinationNonRattler) + "," + exact(r.excessCoordination) + "," +
+           exact(work.count(&r) ? work[&r] : kNaN) + "," + exact(r.meanEnergy) + "," + exact(r.meanForce) +
+           "," + exact(be.beta) + "," + exact(be.betaError) + "," + exact(be.mu) + "," + exact(be.muError) +
+           "," + (be.atBoundary ? "1" : "0") + "," + exact(be.muLowerLimit95) + "," + exact(mb.beta) + "," +
+           exact(mb.betaError) + "," + exact(ga.shape) + "," + exact(ga.shapeError) + "," +
+           exact(ok ? aiccOf(f->ml, stats::ModelKind::BoseEinstein) : kNaN) + "," +
            exact(ok ? aiccOf(f->ml, stats::ModelKind::MaxwellBoltzmann) : kNaN) + "," +
            exact(ok ? aiccOf(f->ml, stats::ModelKind::Gamma) : kNaN) + "," +
            (ok ? stats::toString(f->ml.bestByAicc) : std::string("")) + "\n";

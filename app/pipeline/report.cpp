@@ -542,6 +542,17 @@ std::string reportHtml(const Experiment& e, const SweepResult& sweep, const Stud
        ". Every parameter is in <code>experiment.json</code>; one row per sample in "
        "<code>summary.csv</code>; every fit in <code>fits.csv</code>; the data behind each figure in "
        "<code>histograms/</code>.</p>\n";
+  if (e.statistics.wallLayer > 0) {
+    std::int64_t left = 0, kept = 0;
+    for (const SampleRecord* r : a.used)
+      left += r->wallLayerContacts, kept += static_cast<std::int64_t>(r->energies.size());
+    h += "<p><b>Statistics of the bulk.</b> The sphere-sphere contacts whose contact point lies within " +
+         brief(e.statistics.wallLayer) +
+         " diameters of a wall (<code>statistics.wallLayer</code>) are left " +
+         "out of every fit, histogram, figure and mean below: " + std::to_string(left) + " of the " +
+         std::to_string(left + kept) + " contacts of the samples analysed. Their count per sample is the " +
+         "<code>wall_layer_contacts</code> column of <code>summary.csv</code>.</p>\n";
+  }
 
   // ---- The verdict, in plain words, computed from the fits below ----
   const auto& P = a.ensemble.pressures;

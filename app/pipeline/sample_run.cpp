@@ -1,6 +1,8 @@
 #include "pipeline/sample_run.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "statefile/state_file.h"
@@ -66,6 +68,30 @@ void contactStatistics(const std::vector<Elaston>& elastons, std::vector<double>
   }
 }
 
+std::int64_t bulkContactStatistics(const Snapshot& snapshot, double layer, std::vector<double>& energies,
+                                   std::vector<double>& forces) {
+  energies.clear();
+  forces.clear();
+  const Box& box = snapshot.observables.box;
+  std::int64_t left = 0;
+  for (const Elaston& c : snapshot.elastons) {
+    if (c.a < 0 || c.b < 0) continue;
+    if (layer > 0) {
+      const auto a = static_cast<std::size_t>(c.a);
+      const Vec3 at = snapshot.positions[a] - c.normal * (snapshot.radii[a] - 0.5 * c.overlap);
+      double depth = INFINITY;
+      for (int k = 0; k < 3; ++k) depth = std::min({depth, at[k] - box.lo[k], box.hi[k] - at[k]});
+      if (depth < layer) {
+        ++left;
+        continue;
+      }
+    }
+    energies.push_back(c.energy);
+    forces.push_back(c.normalForce > 0 ? c.normalForce : 0.0);
+  }
+  return left;
+}
+
 SampleSession::SampleSession(const Experiment& e, const SampleTask& task) : exp_(e), task_(task) {
   SampleSpec spec = e.sample;
   spec.seed = task.seed;
@@ -127,7 +153,8 @@ SampleRecord SampleSession::record() const {
   r.wallWork = o.energy.wallWork;
   r.elasticEnergy = o.energy.elastic();
   r.stateHash = sim_->stateHash();
-  contactStatistics(sim_->elastons(), r.energies, r.forces);
+  r.wallLayerContacts = bulkContactStatistics(
+      *sim_->snapshot(), exp_.statistics.wallLayer * exp_.sample.diameter, r.energies, r.forces);
   double se = 0, sf = 0;
   std::size_t n = 0;
   for (std::size_t i = 0; i < r.energies.size(); ++i)

@@ -52,10 +52,13 @@ struct SampleRecord {
   /// Observables::excessCoordination: 2 (N_c - N_dof) / N_nr of the load-bearing network (NaN with
   /// friction, or read from a result.json written before it existed).
   double excessCoordination = std::numeric_limits<double>::quiet_NaN();
-  double meanEnergy = 0, meanForce = 0;  ///< over sphere-sphere contacts with E > 0
+  double meanEnergy = 0, meanForce = 0;  ///< over the statistics' contacts with E > 0
   double wallWork = 0, elasticEnergy = 0;
   std::uint64_t stateHash = 0;
-  /// Sphere-sphere contacts (the statistics); wall contacts are in elastons.csv, flagged.
+  /// Sphere-sphere contacts left out of the statistics as inside the wall layer (statistics.wallLayer).
+  std::int64_t wallLayerContacts = 0;
+  /// Sphere-sphere contacts (the statistics; those of the wall layer left out); wall contacts are in
+  /// elastons.csv, flagged.
   std::vector<double> energies, forces;
 };
 
@@ -89,5 +92,11 @@ class SampleSession {
 /// Sphere-sphere elastic energies and normal forces of a list of elastons (walls left out).
 void contactStatistics(const std::vector<Elaston>& elastons, std::vector<double>& energies,
                        std::vector<double>& forces);
+
+/// The same for the bulk: leaves out the contacts whose contact point (on the normal, R_a - overlap / 2
+/// from sphere a's centre) lies within `layer` (a length, >= 0) of a face of the snapshot's box, i.e. of
+/// a wall. Returns how many sphere-sphere contacts it left out; layer 0 leaves out none.
+std::int64_t bulkContactStatistics(const Snapshot& snapshot, double layer, std::vector<double>& energies,
+                                   std::vector<double>& forces);
 
 }  // namespace elaston::pipeline

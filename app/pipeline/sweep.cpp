@@ -71,6 +71,7 @@ std::string sampleRecordJson(const SampleRecord& r) {
   o["spheres"] = static_cast<double>(r.spheres);
   o["contacts"] = static_cast<double>(r.contacts);
   o["wall_contacts"] = static_cast<double>(r.wallContacts);
+  o["wall_layer_contacts"] = static_cast<double>(r.wallLayerContacts);
   o["rattlers"] = static_cast<double>(r.rattlers);
   o["steps"] = static_cast<double>(r.steps);
   o["wall_seconds"] = r.wallSeconds;
@@ -122,6 +123,8 @@ SampleRecord readSampleRecord(const std::string& path) {
   r.spheres = static_cast<std::int64_t>(o["spheres"].toDouble());
   r.contacts = static_cast<std::int64_t>(o["contacts"].toDouble());
   r.wallContacts = static_cast<std::int64_t>(o["wall_contacts"].toDouble());
+  // Missing: written before statistics.wallLayer, when the statistics took every contact.
+  r.wallLayerContacts = static_cast<std::int64_t>(o["wall_layer_contacts"].toDouble(0));
   r.rattlers = static_cast<std::int64_t>(o["rattlers"].toDouble());
   r.steps = static_cast<std::int64_t>(o["steps"].toDouble());
   r.wallSeconds = o["wall_seconds"].toDouble();
