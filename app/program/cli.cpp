@@ -55,7 +55,7 @@ extern "C" void onInterrupt(int sig) {
 
 const char* kRunHelp =
     "usage: elaston run [FILE] [--preset NAME] [--set key=value]... --out DIR [--jobs N] [--shard I/N]\n"
-    "       elaston run --from STATE.h5 [--set tolerances.key=value]... --out DIR\n"
+    "       elaston run --from STATE.h5 [--set tolerances|statistics|outputs.key=value]... --out DIR\n"
     "\n"
     "Runs an experiment: every (pressure, sample) of its sweep relaxed to static equilibrium, in parallel,\n"
     "then the statistics, the figures and the report, all written into DIR.\n"
@@ -555,10 +555,11 @@ int runCommand_(const std::vector<std::string>& a, const Services& sv, std::ostr
     Experiment e = parseExperiment(loaded.meta.experimentJson, Experiment{}, from + " (its experiment)");
     for (auto& s : sets) {
       const std::string key = s.substr(0, s.find('='));
-      if (key.rfind("tolerances.", 0) != 0 && key.rfind("outputs.", 0) != 0)
+      if (key.rfind("tolerances.", 0) != 0 && key.rfind("outputs.", 0) != 0 &&
+          key.rfind("statistics.", 0) != 0)
         throw PipelineError("--set " + s +
-                            ": with --from only tolerances.* and outputs.* can change (the state "
-                            "fixes the rest)");
+                            ": with --from only tolerances.*, statistics.* and outputs.* can change (the "
+                            "state fixes the rest)");
       applySetting(e, s);
     }
     loaded.state.config.tolerances = e.config.tolerances;

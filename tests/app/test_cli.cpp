@@ -379,10 +379,27 @@ TEST(Cli, FromStateContinuesBitForBit) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(readFile(d / "cont/samples/p00_s00/elastons.csv"),
             readFile(d / "straight/samples/p00_s00/elastons.csv"));
-  // Only tolerances and outputs may change on a continued state.
+  // Only tolerances, statistics and outputs may change on a continued state: the statistics of the
+  // bulk of the same packing (the same elastons; some of its contacts left out of the statistics).
   r = run("run --from " + (d / "cut/samples/p00_s00/state.h5") + " --set material.kn=5 --out " + (d / "x"));
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.output.find("tolerances"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("tolerances.*, statistics.* and outputs.*"), std::string::npos) << r.output;
+  r = run("run --from " + (d / "cut/samples/p00_s00/state.h5") +
+          " --set tolerances.maxSteps=2000000 --set statistics.wallLayer=1 --out " + (d / "bulk") +
+          " --quiet --set outputs.image3d=false");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(readFile(d / "bulk/samples/p00_s00/elastons.csv"),
+            readFile(d / "straight/samples/p00_s00/elastons.csv"));
+  {
+    const CsvTable all = parseCsv(readFile(d / "straight/summary.csv"), "straight");
+    const CsvTable bulk = parseCsv(readFile(d / "bulk/summary.csv"), "bulk");
+    const auto cell = [](const CsvTable& t, const char* col) {
+      return std::stoll(t.rows.at(0).at(static_cast<std::size_t>(t.column(col))));
+    };
+    EXPECT_EQ(cell(all, "wall_layer_contacts"), 0);
+    EXPECT_GT(cell(bulk, "wall_layer_contacts"), 0);
+    EXPECT_EQ(cell(bulk, "contacts"), cell(all, "contacts"));
+  }
 
   // A 2-lane sample continues on the cores it finds (2 threads where there are 2) to the same bits.
   const std::string lanes = small + " --set integration.lanes=2";
