@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "pipeline/files.h"
 #include "statefile/state_file.h"
 
 namespace elaston::pipeline {
@@ -68,28 +69,50 @@ void contactStatistics(const std::vector<Elaston>& elastons, std::vector<double>
   }
 }
 
+double wallDistance(const Snapshot& snapshot, const Elaston& c) {
+  if (c.a < 0 || c.b < 0) return 0.0;
+  const auto a = static_cast<std::size_t>(c.a);
+  const Vec3 at = snapshot.positions[a] - c.normal * (snapshot.radii[a] - 0.5 * c.overlap);
+  const Box& box = snapshot.observables.box;
+  double d = INFINITY;
+  for (int k = 0; k < 3; ++k) d = std::min({d, at[k] - box.lo[k], box.hi[k] - at[k]});
+  return d;
+}
+
 std::int64_t bulkContactStatistics(const Snapshot& snapshot, double layer, std::vector<double>& energies,
                                    std::vector<double>& forces) {
   energies.clear();
   forces.clear();
-  const Box& box = snapshot.observables.box;
   std::int64_t left = 0;
   for (const Elaston& c : snapshot.elastons) {
     if (c.a < 0 || c.b < 0) continue;
-    if (layer > 0) {
-      const auto a = static_cast<std::size_t>(c.a);
-      const Vec3 at = snapshot.positions[a] - c.normal * (snapshot.radii[a] - 0.5 * c.overlap);
-      double depth = INFINITY;
-      for (int k = 0; k < 3; ++k) depth = std::min({depth, at[k] - box.lo[k], box.hi[k] - at[k]});
-      if (depth < layer) {
-        ++left;
-        continue;
-      }
+    if (layer > 0 && wallDistance(snapshot, c) < layer) {
+      ++left;
+      continue;
     }
     energies.push_back(c.energy);
     forces.push_back(c.normalForce > 0 ? c.normalForce : 0.0);
   }
   return left;
+}
+
+std::string elastonsCsv(const Snapshot& snapshot, const std::string& when) {
+  std::string s;
+  s.reserve(snapshot.elastons.size() * 220 + 512);
+  s += "# Elaston Workbench " ELASTON_VERSION ": every contact " + when +
+       ". id < 0 is a wall (-1..-6 = x-,x+,y-,y+,z-,z+).\n"
+       "# force = normal force (repulsive > 0), energy = 1/2 kn overlap^2 (+ 1/2 kt |xi|^2), normal from id2 "
+       "to id1, branch from id2's centre (or the wall contact point) to id1's centre, wall_distance from the "
+       "contact point to the nearest wall (0 for a wall contact).\n";
+  s += "id1,id2,overlap,force,tangential_force,energy,normal_x,normal_y,normal_z,branch_x,branch_y,branch_z,"
+       "wall_distance\n";
+  for (const Elaston& c : snapshot.elastons) {
+    s += std::to_string(c.a) + "," + std::to_string(c.b) + "," + exact(c.overlap) + "," +
+         exact(c.normalForce) + "," + exact(c.tangentialForce) + "," + exact(c.energy) + "," +
+         exact(c.normal.x) + "," + exact(c.normal.y) + "," + exact(c.normal.z) + "," + exact(c.branch.x) +
+         "," + exact(c.branch.y) + "," + exact(c.branch.z) + "," + exact(wallDistance(snapshot, c)) + "\n";
+  }
+  return s;
 }
 
 SampleSession::SampleSession(const Experiment& e, const SampleTask& task) : exp_(e), task_(task) {

@@ -93,10 +93,18 @@ class SampleSession {
 void contactStatistics(const std::vector<Elaston>& elastons, std::vector<double>& energies,
                        std::vector<double>& forces);
 
-/// The same for the bulk: leaves out the contacts whose contact point (on the normal, R_a - overlap / 2
-/// from sphere a's centre) lies within `layer` (a length, >= 0) of a face of the snapshot's box, i.e. of
-/// a wall. Returns how many sphere-sphere contacts it left out; layer 0 leaves out none.
+/// Distance from a contact's point (on the normal, R_a - overlap / 2 from sphere a's centre) to the
+/// nearest face of the snapshot's box, i.e. to the nearest wall; 0 for a contact with a wall.
+double wallDistance(const Snapshot& snapshot, const Elaston& c);
+
+/// The same for the bulk: leaves out the sphere-sphere contacts whose wallDistance is below `layer` (a
+/// length, >= 0). Returns how many it left out; layer 0 leaves out none.
 std::int64_t bulkContactStatistics(const Snapshot& snapshot, double layer, std::vector<double>& energies,
                                    std::vector<double>& forces);
+
+/// Every contact of a snapshot as CSV (samples/<id>/elastons.csv, and the window's export): id1, id2,
+/// overlap, force, tangential_force, energy, normal_x..z, branch_x..z, wall_distance. `when` completes
+/// the first comment line ("at the end of the run", "at step 1200").
+std::string elastonsCsv(const Snapshot& snapshot, const std::string& when);
 
 }  // namespace elaston::pipeline

@@ -30,24 +30,6 @@ std::mutex& hdf5Mutex() {
   return m;
 }
 
-std::string elastonsCsv(const std::vector<Elaston>& els) {
-  std::string s;
-  s.reserve(els.size() * 200);
-  s += "# Elaston Workbench " ELASTON_VERSION
-       ": every contact at the end of the run. id < 0 is a wall (-1..-6 = x-,x+,y-,y+,z-,z+).\n"
-       "# force = normal force (repulsive > 0), energy = 1/2 kn overlap^2 (+ 1/2 kt |xi|^2), normal from id2 "
-       "to id1, branch from id2's centre (or the wall contact point) to id1's centre.\n";
-  s +=
-      "id1,id2,overlap,force,tangential_force,energy,normal_x,normal_y,normal_z,branch_x,branch_y,branch_z\n";
-  for (const Elaston& c : els) {
-    s += std::to_string(c.a) + "," + std::to_string(c.b) + "," + exact(c.overlap) + "," +
-         exact(c.normalForce) + "," + exact(c.tangentialForce) + "," + exact(c.energy) + "," +
-         exact(c.normal.x) + "," + exact(c.normal.y) + "," + exact(c.normal.z) + "," + exact(c.branch.x) +
-         "," + exact(c.branch.y) + "," + exact(c.branch.z) + "\n";
-  }
-  return s;
-}
-
 QJsonArray toArray(const std::vector<double>& v) {
   QJsonArray a;
   for (double x : v) a.append(x);
@@ -157,7 +139,8 @@ void writeSample(const Experiment& e, const std::string& dir, const SampleSessio
   const std::string sdir = dir + "/samples/" + r.task.id;
   makeDirectories(sdir);
   if (e.outputs.elastons)
-    writeFileAtomic(sdir + "/elastons.csv", elastonsCsv(session.simulation().elastons()));
+    writeFileAtomic(sdir + "/elastons.csv",
+                    elastonsCsv(*session.simulation().snapshot(), "at the end of the run"));
   if (e.outputs.network) {
     NetworkFileMeta meta;
     meta.sampleId = r.task.id;

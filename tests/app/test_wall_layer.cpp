@@ -107,6 +107,22 @@ TEST(WallLayer, ASweepsStatisticsTakeTheBulkAndSaySo) {
   const SweepResult sweep = runSweep(e, d.path, o);
   const StudyAnalysis a = analyseStudy(e, sweep.records, sweep.extras);
   writeStudyOutputs(e, d.path, sweep, a, nullptr);
+  // elastons.csv gives each contact's distance to the nearest wall: the layer's count follows from it.
+  for (const SampleRecord& rec : sweep.records) {
+    const CsvTable el = parseCsv(readFile(d / ("samples/" + rec.task.id + "/elastons.csv")), "elastons.csv");
+    const int cId2 = el.column("id2"), cDist = el.column("wall_distance");
+    ASSERT_GE(cDist, 0);
+    std::int64_t near = 0;
+    for (auto& row : el.rows) {
+      const double dist = std::stod(row[static_cast<std::size_t>(cDist)]);
+      if (std::stoll(row[static_cast<std::size_t>(cId2)]) < 0) {
+        EXPECT_EQ(dist, 0.0) << "a wall contact is on its wall";
+      } else {
+        near += dist < 1.0;
+      }
+    }
+    EXPECT_EQ(near, rec.wallLayerContacts) << rec.task.id;
+  }
   const CsvTable t = parseCsv(readFile(d / "summary.csv"), "summary.csv");
   const int cLayer = t.column("wall_layer_contacts"), cContacts = t.column("contacts");
   ASSERT_GE(cLayer, 0);

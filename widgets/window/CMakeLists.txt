@@ -7,7 +7,6 @@ add_library(elaston_window STATIC
   session_workers.h
   control_panel.cpp
   sweep_runner.cpp
-  exports.cpp
   main_window.cpp
   workbench.cpp)
 target_include_directories(elaston_window PUBLIC ${PROJECT_SOURCE_DIR}/widgets)

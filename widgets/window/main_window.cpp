@@ -50,9 +50,9 @@
 #include "parallel/thread_pool.h"
 #include "pipeline/files.h"
 #include "pipeline/outputs.h"
+#include "pipeline/sample_run.h"
 #include "statefile/state_file.h"
 #include "window/control_panel.h"
-#include "window/exports.h"
 #include "window/session_controller.h"
 #include "window/sweep_runner.h"
 
@@ -1044,7 +1044,10 @@ QString MainWindow::exportViewImage(const QString& path, int width, int height) 
 QString MainWindow::exportElastonsCsv(const QString& path) {
   if (!frame_ || !frame_->snapshot) return tr("no sample to export yet");
   try {
-    pipeline::writeFileAtomic(path.toStdString(), elastonsCsv(*frame_->snapshot));
+    pipeline::writeFileAtomic(
+        path.toStdString(),
+        pipeline::elastonsCsv(*frame_->snapshot,
+                              "at step " + std::to_string(frame_->snapshot->observables.step)));
     return {};
   } catch (const std::exception& ex) {
     return QString::fromUtf8(ex.what());
