@@ -378,8 +378,10 @@ std::vector<NamedFigure> studyFigures(const Experiment& e, const StudyAnalysis& 
   const auto& P = a.ensemble.pressures;
   if (P.empty()) return v;
   const std::size_t top = P.size() - 1;
+  // With statistics.wallLayer the contacts drawn are the bulk's (the report says which).
+  const std::string bulk = e.statistics.wallLayer > 0 ? ", bulk" : "";
   const std::string label = ", p = " + figureNumber(P[top].pressure) + " (" + std::to_string(P[top].samples) +
-                            (P[top].samples == 1 ? " sample)" : " samples)");
+                            (P[top].samples == 1 ? " sample" : " samples") + bulk + ")";
   v = forceAndEnergyFigures(a.extras[top].energies, a.extras[top].forces, P[top].pooled.ml, a.kn, label, w,
                             h);
 
@@ -387,7 +389,8 @@ std::vector<NamedFigure> studyFigures(const Experiment& e, const StudyAnalysis& 
   {
     NamedFigure f;
     f.name = "energy_pressures";
-    f.spec.title = "Elaston energy distribution at three pressures";
+    f.spec.title =
+        std::string("Elaston energy distribution at three pressures") + (bulk.empty() ? "" : " (bulk)");
     f.spec.xLabel = "elaston energy E";
     f.spec.yLabel = "P(E)";
     f.spec.xScale = f.spec.yScale = AxisScale::Log;

@@ -151,6 +151,11 @@ TEST(WallLayer, ASweepsStatisticsTakeTheBulkAndSaySo) {
       sawMl = true;
     }
   EXPECT_TRUE(sawMl);
+  // The figures of the distributions say that they draw the bulk.
+  int bulkTitles = 0;
+  for (const NamedFigure& f : studyFigures(e, a))
+    bulkTitles += f.spec.title.find("bulk") != std::string::npos;
+  EXPECT_EQ(bulkTitles, 6) << "five distributions at the top pressure and the three pressures' energies";
   const std::string report = readFile(d / "report.html");
   EXPECT_NE(report.find("Statistics of the bulk"), std::string::npos);
   EXPECT_NE(
@@ -175,7 +180,9 @@ TEST(WallLayer, ASweepsStatisticsTakeTheBulkAndSaySo) {
   all.statistics.wallLayer = 0;
   TempDir d0("wall_layer0");
   const SweepResult s0 = runSweep(all, d0.path, o);
-  writeStudyOutputs(all, d0.path, s0, analyseStudy(all, s0.records, s0.extras), nullptr);
+  const StudyAnalysis a0 = analyseStudy(all, s0.records, s0.extras);
+  writeStudyOutputs(all, d0.path, s0, a0, nullptr);
+  for (const NamedFigure& f : studyFigures(all, a0)) EXPECT_EQ(f.spec.title.find("bulk"), std::string::npos);
   EXPECT_EQ(readFile(d0 / "report.html").find("Statistics of the bulk"), std::string::npos);
   for (const SampleRecord& rec : s0.records) {
     EXPECT_EQ(rec.wallLayerContacts, 0);
