@@ -40,19 +40,22 @@ TEST(WallLayer, BulkStatisticsLeaveOutTheContactsWithinTheLayer) {
   Snapshot s;
   s.observables.box.lo = {0, 0, 0};
   s.observables.box.hi = {10, 8, 6};
-  // Sphere 0 deep inside; 1 with its contact point 0.9 from x = 10; 2 with its contact point 1.1 from
-  // y = 0; 3 near the top face z = 6 (0.95 away); 4 a second radius, 1.2 from the z = 0 face.
-  s.positions = {{5, 4, 3}, {9.5, 4, 3}, {5, 1.6, 3}, {5, 4, 5.55}, {5, 4, 1.8}};
+  // Sphere 0 deep inside; 1 with its contact point 0.99 from x = 10; 2 with its contact point 1.11 from
+  // y = 0; 3 with its contact point 0.95 from z = 6; 4, of another radius, 1.11 from z = 0.
+  s.positions = {{5, 4, 3}, {8.52, 4, 3}, {5, 1.6, 3}, {5, 4, 4.56}, {5, 4, 1.8}};
   s.radii = {0.5, 0.5, 0.5, 0.5, 0.7};
-  const double d = 0.02;
+  const double d = 0.02;  // every overlap: the point is R_a - 0.01 from sphere a, against the normal
   s.elastons = {
-      contact(0, 7, {1, 0, 0}, d, 1.0),    // point (4.51, 4, 3): deep
+      contact(0, 7, {1, 0, 0}, d, 1.0),    // point (4.51, 4, 3): 3 from z = 0 and z = 6
       contact(1, 8, {-1, 0, 0}, d, 2.0),   // point (9.01, 4, 3): 0.99 from x = 10
       contact(2, 9, {0, 1, 0}, d, 3.0),    // point (5, 1.11, 3): 1.11 from y = 0
-      contact(3, 9, {0, 0, -1}, d, 4.0),   // point (5, 4, 6.04): outside by 0.04 (an overlapping wall)
+      contact(3, 9, {0, 0, -1}, d, 4.0),   // point (5, 4, 5.05): 0.95 from z = 6
       contact(4, 9, {0, 0, 1}, d, 5.0),    // point (5, 4, 1.11): 1.11 from z = 0
       contact(1, -2, {-1, 0, 0}, d, 6.0),  // a wall contact: never in the statistics
   };
+  const std::vector<double> expected = {3.0, 0.99, 1.11, 0.95, 1.11, 0.0};
+  for (std::size_t k = 0; k < expected.size(); ++k)
+    EXPECT_NEAR(wallDistance(s, s.elastons[k]), expected[k], 1e-12) << "contact " << k;
   std::vector<double> e, f;
   EXPECT_EQ(bulkContactStatistics(s, 1.0, e, f), 2);
   EXPECT_EQ(e, (std::vector<double>{1.0, 3.0, 5.0}));
