@@ -31,6 +31,7 @@ find_package(Threads REQUIRED)
 # tests/layering checks the include lines and the link interfaces.
 # ELASTON_STATS_ONLY builds stats/ alone (lets the statistics be developed while the engine is in flux).
 option(ELASTON_STATS_ONLY "Build only the stats library, its tests and benchmarks" OFF)
+add_subdirectory(engine/text)
 if(NOT ELASTON_STATS_ONLY)
   add_subdirectory(engine)
 endif()

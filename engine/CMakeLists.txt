@@ -9,5 +9,5 @@ add_library(elaston_engine STATIC
   src/observables.cpp)
 add_library(elaston::engine ALIAS elaston_engine)
 target_include_directories(elaston_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(elaston_engine PUBLIC Eigen3::Eigen PRIVATE elaston_warnings elaston_fastmath)
+target_link_libraries(elaston_engine PUBLIC Eigen3::Eigen elaston_text PRIVATE elaston_warnings elaston_fastmath)
 set_target_properties(elaston_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -33,5 +33,5 @@ add_library(elaston_stats STATIC
 target_include_directories(elaston_stats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(elaston_stats PUBLIC cxx_std_20)
-target_link_libraries(elaston_stats PUBLIC GSL::gsl GSL::gslcblas Eigen3::Eigen
+target_link_libraries(elaston_stats PUBLIC GSL::gsl GSL::gslcblas Eigen3::Eigen elaston_text
                                     PRIVATE elaston_warnings elaston_fastmath)
