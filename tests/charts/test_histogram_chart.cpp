@@ -4,7 +4,6 @@
 
 #include <QApplication>
 #include <QChartView>
-#include <QElapsedTimer>
 #include <QImage>
 #include <QLogValueAxis>
 #include <QSvgRenderer>
@@ -183,27 +182,45 @@ TEST(HistogramChart, ExportsThroughTheRenderer) {
   }
 }
 
-TEST(HistogramChart, UpdatesAreCheapEnoughForALiveView) {
+// The window's live view: a histogram and its two fitted laws replaced a few times a second, each update
+// drawn. Every update shows its own data and its own fits in the series drawn from the start. How long an
+// update takes is bench/gui's to measure (docs/performance.md), not a test's.
+TEST(HistogramChart, ALiveSequenceOfUpdatesShowsEachHistogramAndItsOwnFits) {
   HistogramChart w;
   w.resize(800, 520);
   w.show();
   QApplication::processEvents();
-  std::vector<stats::Histogram> hs;
-  for (int k = 0; k < 10; ++k)
-    hs.push_back(charts_test::energyHistogram(charts_test::boseEinsteinEnergies(4000, 50 + k), 200));
-  const auto fitBe = stats::fitHistogram(hs[0], stats::ModelKind::BoseEinstein);
-  const auto fitMb = stats::fitHistogram(hs[0], stats::ModelKind::MaxwellBoltzmann);
-  QElapsedTimer timer;
-  timer.start();
-  for (const auto& h : hs) {
+  QXYSeries* drawn = w.chart()->xySeries(0);
+  for (int k = 0; k < 10; ++k) {
+    const auto h = charts_test::energyHistogram(charts_test::boseEinsteinEnergies(4000, 50 + k), 200);
+    const auto be = stats::fitHistogram(h, stats::ModelKind::BoseEinstein);
+    const auto mb = stats::fitHistogram(h, stats::ModelKind::MaxwellBoltzmann);
+    ASSERT_TRUE(be.ok && mb.ok) << be.message << mb.message;
     w.setHistogram(h);
-    w.setFitCurves(fitBe, fitMb);
+    w.setFitCurves(be, mb);
     w.chartView()->viewport()->repaint();  // draw it, as the screen would
+    const auto& spec = w.chart()->figureSpec();
+    ASSERT_EQ(spec.series.size(), 3u) << "update " << k;
+    std::vector<double> density;
+    for (std::size_t i = 0; i < h.size(); ++i) density.push_back(h.density(i));
+    EXPECT_EQ(spec.series[0].y, density) << "update " << k;
+    if (k == 0) drawn = w.chart()->xySeries(0);
+    EXPECT_EQ(w.chart()->xySeries(0), drawn) << "update " << k << ": the series must be kept, not recreated";
+    EXPECT_EQ(drawn->count(), positiveCount(density)) << "update " << k;  // lin-log: empty bins left out
+    // Both curves are this update's fits: A P(E) with its own A, beta and mu, at a point near E = 1.
+    EXPECT_EQ(w.curveNames(), (std::vector<std::string>{HistogramChart::kBoseEinsteinCurve,
+                                                        HistogramChart::kMaxwellBoltzmannCurve}));
+    for (std::size_t c = 1; c <= 2; ++c) {
+      const auto& fit = c == 1 ? be : mb;
+      const auto& curve = spec.series[c];
+      std::size_t j = 0;
+      while (j + 1 < curve.x.size() && curve.x[j] < 1.0) ++j;
+      const double expected =
+          c == 1 ? fit.amplitude * stats::BoseEinsteinEnergy(fit.beta, fit.mu).pdf(curve.x[j])
+                 : fit.amplitude * stats::MaxwellBoltzmannEnergy(fit.beta).pdf(curve.x[j]);
+      EXPECT_NEAR(curve.y[j], expected, 1e-12 * expected) << "update " << k << ", curve " << c;
+    }
   }
-  const double perUpdateMs = static_cast<double>(timer.elapsed()) / static_cast<double>(hs.size());
-  // A few updates a second need well under 100 ms each (measured: a few ms on 2 loaded cores).
-  EXPECT_LT(perUpdateMs, 100.0);
-  RecordProperty("ms_per_update", std::to_string(perUpdateMs));
 }
 
 TEST(HistogramChart, ForceHistogramWithTheLettersForceFit) {
