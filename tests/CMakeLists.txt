@@ -1,4 +1,5 @@
 # Every test is registered with CTest and carries labels: engine, stats, app, gui, render, slow.
+add_subdirectory(text)
 if(NOT ELASTON_STATS_ONLY)
   add_subdirectory(engine)
 endif()

@@ -5,17 +5,17 @@
 #include <string>
 
 #include "elaston/simulation.h"
+#include "elaston/text/numbers.h"
 #include "parallel/thread_pool.h"
 
 // A number, or exit 2 with a message naming the option and the value.
 static double number(const char* option, const char* text) {
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0') {
+  const auto v = elaston::text::parseDouble(text);
+  if (!v) {
     std::fprintf(stderr, "error: %s = '%s' is not a number\n", option, text);
     std::exit(2);
   }
-  return v;
+  return *v;
 }
 
 int main(int argc, char** argv) {

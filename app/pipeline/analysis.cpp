@@ -9,6 +9,7 @@
 #include "elaston/stats/errors.h"
 #include "parallel/thread_pool.h"
 #include "statefile/state_file.h"
+#include "elaston/text/numbers.h"
 
 namespace elaston::pipeline {
 
@@ -133,7 +134,7 @@ PressureExtras pressureExtras(const Experiment& e, const std::vector<const Sampl
 ContactAnalysis analyseContacts(std::vector<double> energies, std::vector<double> forces, double kn,
                                 int bootstrapReplicas, std::uint64_t seed) {
   if (!(kn > 0) || !std::isfinite(kn))
-    throw PipelineError("--kn = " + std::to_string(kn) + " is out of range: accepted (0, inf)");
+    throw PipelineError("--kn = " + text::shortest(kn) + " is out of range: accepted (0, inf)");
   if (energies.empty() && forces.empty()) throw PipelineError("no contacts to analyse");
   if (energies.empty())
     for (double F : forces) energies.push_back(F > 0 ? F * F / (2.0 * kn) : 0.0);

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "elaston/text/numbers.h"
 #include "statefile/state_file.h"
 
 namespace elaston::pipeline {
@@ -186,17 +187,13 @@ CsvTable parseCsv(const std::string& text, const std::string& origin) {
 std::string exact(double x) {
   if (std::isnan(x)) return "nan";
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
+  return text::exact(x);
 }
 
 std::string brief(double x) {
   if (std::isnan(x)) return "nan";
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", x);
-  return b;
+  return text::format("%.6g", x);
 }
 
 std::string csvCell(const std::string& s) {

@@ -8,6 +8,7 @@
 
 #include "elaston/stats/regression.h"
 #include "pipeline/files.h"
+#include "elaston/text/numbers.h"
 
 #ifndef ELASTON_VERSION
 #define ELASTON_VERSION "unknown"
@@ -44,9 +45,7 @@ std::string valueWithErrorHtml(double v, double e) {
 std::string rSquaredHtml(double x) {
   if (x < 1.0 && x >= 0.99995) return "&gt; 0.9999";  // not "1": only a perfect fit has R^2 = 1
   if (!std::isfinite(x)) return brief(x);
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", x);
-  return b;
+  return text::format("%.4g", x);
 }
 
 // A bootstrap p-value: at 1/(R+1) (no replica as far from its law as the data) it is the floor of what R
@@ -56,13 +55,10 @@ std::string bootstrapPHtml(const stats::GoodnessOfFitTest& t) {
   const double floor = 1.0 / static_cast<double>(t.replicas + 1);
   if (!(t.pValue > floor * (1 + 1e-9))) {
     const double unit = std::pow(10.0, std::floor(std::log10(floor)) - 1);
-    char b[32];
-    std::snprintf(b, sizeof b, "%.2g", std::ceil(floor / unit * (1 - 1e-12)) * unit);
-    return std::string("p &lt; ") + b;
+    return std::string("p &lt; ") + text::format("%.2g", std::ceil(floor / unit * (1 - 1e-12)) * unit);
   }
-  char b[32];  // two significant digits: R replicas resolve p only to about 1/R
-  std::snprintf(b, sizeof b, "%.2g", t.pValue);
-  return std::string("p = ") + b;
+  // two significant digits: R replicas resolve p only to about 1/R
+  return std::string("p = ") + text::format("%.2g", t.pValue);
 }
 
 namespace {
@@ -75,9 +71,7 @@ std::string plural(std::size_t n, const std::string& word) {
 // every digit): R^2 to 4, Akaike weights and one-sided limits to 2, KS distances to 3.
 std::string significant(double x, int digits) {
   if (!std::isfinite(x)) return brief(x);
-  char b[32];
-  std::snprintf(b, sizeof b, "%.*g", digits, x);
-  return b;
+  return text::format("%.*g", digits, x);
 }
 // "= 0.9358", or "&gt; 0.9999".
 std::string r2Clause(double x) {
@@ -349,9 +343,7 @@ namespace {
 std::string ratioText(double r) {
   if (!std::isfinite(r)) return brief(r);
   if (std::fabs(r) >= 100) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.0f", r);
-    return b;
+    return text::format("%.0f", r);
   }
   return significant(r, 3);
 }
@@ -500,9 +492,7 @@ std::string samplesTableHtml(const SweepResult& sweep, const StudyAnalysis& a) {
       stepText = brief(med) + (n > 1 ? " (" + std::to_string(steps.front()) + "&ndash;" +
                                            std::to_string(steps.back()) + ")"
                                      : std::string());
-      char b[32];
-      std::snprintf(b, sizeof b, "%.2f", mean(sec));
-      secText = b;
+      secText = text::format("%.2f", mean(sec));
       sphText = brief(std::round(mean(sph)));
     }
     h += "<tr><td>" + figureNumber(pressure[k]) + "</td><td>" + std::to_string(u.size()) + " of " +

@@ -1,8 +1,8 @@
 #include "elaston/params.h"
 
-#include <sstream>
 
 #include "validate.h"
+#include "elaston/text/numbers.h"
 
 namespace elaston {
 
@@ -100,12 +100,10 @@ void SimulationConfig::validate() const {
   // whole assembly falls, and no static equilibrium exists (a run would only reach its step limit).
   const Vec3& g = integration.gravity;
   if (walls.mode == WallMode::StressControlled && (g.x != 0 || g.y != 0 || g.z != 0)) {
-    std::ostringstream os;
-    os << "integration.gravity = (" << g.x << ", " << g.y << ", " << g.z
-       << ") with walls.mode = stress-controlled has no static equilibrium (each wall carries sigma x area, "
-          "nothing carries the weight); accepted: gravity (0, 0, 0) with stress-controlled walls, any "
-          "gravity with fixed walls or none";
-    throw InvalidParameter(os.str());
+    throw InvalidParameter(text::format("integration.gravity = (%g, %g, %g)", g.x, g.y, g.z) +
+                           " with walls.mode = stress-controlled has no static equilibrium (each wall carries "
+                           "sigma x area, nothing carries the weight); accepted: gravity (0, 0, 0) with "
+                           "stress-controlled walls, any gravity with fixed walls or none");
   }
 }
 

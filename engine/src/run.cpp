@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <sstream>
 
 #include "neighbors.h"
 #include "sim_impl.h"
 #include "validate.h"
+#include "elaston/text/numbers.h"
 
 namespace elaston {
 
@@ -31,42 +31,35 @@ std::optional<std::string> Simulation::checkHealth(const Observables& o) const {
   auto smallerStep = [&] {
     // A fixed step: dtFactor plays no part.
     if (s_.config.integration.dt > 0) return std::string("set a smaller integration.dt");
-    std::ostringstream os;
-    os << "lower integration.dtFactor (now " << s_.config.integration.dtFactor
-       << ") or set a smaller integration.dt";
-    return os.str();
+    return text::format("lower integration.dtFactor (now %g) or set a smaller integration.dt",
+                        s_.config.integration.dtFactor);
   };
   auto cure = [&] {
-    std::ostringstream os;
     if (pr > 0.05)
-      os << "the pressure is too high for the stiffness (p R / kn = " << pr
-         << ", where the letter's study has 1e-5 to 1e-3); lower the pressure or raise kn";
-    else
-      os << "the time step " << s_.dt0 << " is too large for kn = " << impl_->cp.kn << "; " << smallerStep();
-    return os.str();
+      return text::format("the pressure is too high for the stiffness (p R / kn = %g, where the letter's study "
+                          "has 1e-5 to 1e-3); lower the pressure or raise kn",
+                          pr);
+    return text::format("the time step %g is too large for kn = %g; ", s_.dt0, impl_->cp.kn) + smallerStep();
   };
   for (std::size_t i = 0; i < N; ++i) {
     const Vec3& x = s_.x[i];
     const Vec3& v = s_.v[i];
     if (!std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z)) {
-      std::ostringstream os;
-      os << "sphere " << s_.id[i] << " has a non-finite position or velocity at step " << s_.step
-         << ": the integration is unstable; " << cure();
-      return os.str();
+      return "sphere " + std::to_string(s_.id[i]) + " has a non-finite position or velocity at step " +
+             std::to_string(s_.step) + ": the integration is unstable; " + cure();
     }
     if (walls) {
       for (int w = 0; w < 6; ++w) {
         const int a = wallAxis(w);
         const double out = wallIsHigh(w) ? x[a] - s_.walls.position[w] : s_.walls.position[w] - x[a];
         if (out > s_.radius[i]) {
-          std::ostringstream os;
-          os << "sphere " << s_.id[i] << " left the box through wall " << wallName(w) << " at step "
-             << s_.step << ": ";
+          std::string why = "sphere " + std::to_string(s_.id[i]) + " left the box through wall " +
+                            std::string(wallName(w)) + " at step " + std::to_string(s_.step) + ": ";
           if (pr > 0.05)
-            os << cure();
+            why += cure();
           else
-            os << "the walls are too soft for the time step; raise material.wallKn, or " << smallerStep();
-          return os.str();
+            why += "the walls are too soft for the time step; raise material.wallKn, or " + smallerStep();
+          return why;
         }
       }
     }
@@ -75,10 +68,8 @@ std::optional<std::string> Simulation::checkHealth(const Observables& o) const {
     for (int a = 0; a < 3; ++a) {
       const double L = s_.walls.position[2 * a + 1] - s_.walls.position[2 * a];
       if (!std::isfinite(L) || L <= 0) {
-        std::ostringstream os;
-        os << "the box collapsed along axis "
-           << "xyz"[a] << " at step " << s_.step << ": " << cure();
-        return os.str();
+        return std::string("the box collapsed along axis ") + "xyz"[a] + " at step " + std::to_string(s_.step) +
+               ": " + cure();
       }
     }
   }
@@ -88,10 +79,8 @@ std::optional<std::string> Simulation::checkHealth(const Observables& o) const {
   const double excess = e.kinetic() + e.elastic() + e.dissipated() - e.input();
   const double scale = std::max(std::abs(e.input()), 1e-300);
   if (excess > 0.1 * scale && excess > 1e-12) {
-    std::ostringstream os;
-    os << "the energy rose by " << excess << " above the work done (" << e.input() << ") at step " << s_.step
-       << ": " << cure();
-    return os.str();
+    return text::format("the energy rose by %g above the work done (%g) at step ", excess, e.input()) +
+           std::to_string(s_.step) + ": " + cure();
   }
   return std::nullopt;
 }

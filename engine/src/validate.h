@@ -2,9 +2,9 @@
 #pragma once
 
 #include <cmath>
-#include <sstream>
 #include <string>
 
+#include "elaston/text/numbers.h"
 #include "elaston/types.h"
 
 namespace elaston::detail {
@@ -12,13 +12,7 @@ namespace elaston::detail {
 enum class Bound { Open, Closed };
 
 inline std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  if (std::isinf(v))
-    os << (v > 0 ? "inf" : "-inf");
-  else
-    os << v;
-  return os.str();
+  return text::format("%.10g", v);
 }
 
 /// Throws InvalidParameter unless lo (<|<=) value (<|<=) hi.

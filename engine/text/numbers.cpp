@@ -25,6 +25,22 @@ std::string nonFinite(double x) {
   throw std::invalid_argument("text::format(\"" + std::string(fmt) + "\"): " + why);
 }
 
+// `s` with `piece` put in at `at` (built by appending: GCC 12's -Wrestrict misreads string::insert).
+std::string spliced(const std::string& s, std::size_t at, std::string_view piece) {
+  std::string out;
+  out.reserve(s.size() + piece.size());
+  out.append(s, 0, at);
+  out.append(piece);
+  out.append(s, at, std::string::npos);
+  return out;
+}
+
+std::string conversion(char c) {
+  std::string out = "%";
+  out.push_back(c);
+  return out;
+}
+
 struct Spec {
   bool left = false, plus = false, space = false, zero = false, alt = false;
   int width = -1;
@@ -40,7 +56,10 @@ std::string pad(std::string body, const Spec& sp, bool numeric) {
   if (sp.zero && numeric) {
     std::size_t at = (!body.empty() && (body[0] == '-' || body[0] == '+' || body[0] == ' ')) ? 1 : 0;
     if (body.size() >= at + 2 && body[at] == '0' && (body[at + 1] == 'x' || body[at + 1] == 'X')) at += 2;
-    return body.insert(at, fill, '0');
+    std::string out(body, 0, at);
+    out.append(fill, '0');
+    out.append(body, at, std::string::npos);
+    return out;
   }
   return std::string(fill, ' ') + body;
 }
@@ -64,20 +83,20 @@ std::string formatDouble(double x, const Spec& sp, std::string_view fmt) {
       r = std::to_chars(buf, buf + sizeof buf, x, f, precision);
     if (r.ec != std::errc()) misuse(fmt, "a number does not fit 400 characters");
     digits.assign(buf, r.ptr);
-    if (lower == 'a') digits.insert(digits[0] == '-' ? 1 : 0, "0x");
+    if (lower == 'a') digits = spliced(digits, digits[0] == '-' ? 1 : 0, "0x");
     if (sp.alt && lower == 'g' && digits.find('.') == std::string::npos) {
       // %#g keeps the decimal point (and trailing zeros, not reproduced here: unused in the project).
       const auto e = digits.find_first_of("eE");
-      digits.insert(e == std::string::npos ? digits.size() : e, ".");
+      digits = spliced(digits, e == std::string::npos ? digits.size() : e, ".");
     }
   }
   if (std::isupper(static_cast<unsigned char>(sp.conv)))
     for (char& c : digits) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   if (digits[0] != '-') {
     if (sp.plus)
-      digits.insert(0, "+");
+      digits = spliced(digits, 0, "+");
     else if (sp.space)
-      digits.insert(0, " ");
+      digits = spliced(digits, 0, " ");
   }
   return pad(std::move(digits), sp, std::isfinite(x));
 }
@@ -167,14 +186,27 @@ std::string formatArgs(std::string_view fmt, const FormatArg* args, std::size_t 
     sp.conv = fmt[i];
     const FormatArg& a = take();
     switch (sp.conv) {
-      case 'f': case 'F': case 'e': case 'E': case 'g': case 'G': case 'a': case 'A': {
-        if (a.kind != FormatArg::Kind::Double) misuse(fmt, std::string("%") + sp.conv + " needs a floating-point argument");
+      case 'f':
+      case 'F':
+      case 'e':
+      case 'E':
+      case 'g':
+      case 'G':
+      case 'a':
+      case 'A': {
+        if (a.kind != FormatArg::Kind::Double)
+          misuse(fmt, conversion(sp.conv) + " needs a floating-point argument");
         out += formatDouble(a.d, sp, fmt);
         break;
       }
-      case 'd': case 'i': case 'u': case 'o': case 'x': case 'X': {
+      case 'd':
+      case 'i':
+      case 'u':
+      case 'o':
+      case 'x':
+      case 'X': {
         if (a.kind != FormatArg::Kind::Signed && a.kind != FormatArg::Kind::Unsigned)
-          misuse(fmt, std::string("%") + sp.conv + " needs an integer argument");
+          misuse(fmt, conversion(sp.conv) + " needs an integer argument");
         // Integers have no locale-dependent characters without the ' flag; snprintf formats them.
         std::string spec = "%";
         if (sp.left) spec += '-';
@@ -183,7 +215,10 @@ std::string formatArgs(std::string_view fmt, const FormatArg* args, std::size_t 
         if (sp.zero) spec += '0';
         if (sp.alt) spec += '#';
         if (sp.width >= 0) spec += std::to_string(sp.width);
-        if (sp.precision >= 0) spec += "." + std::to_string(sp.precision);
+        if (sp.precision >= 0) {
+          spec += '.';
+          spec += std::to_string(sp.precision);
+        }
         char buf[96];
         const bool sgn = sp.conv == 'd' || sp.conv == 'i';
         spec += "ll";
@@ -195,7 +230,8 @@ std::string formatArgs(std::string_view fmt, const FormatArg* args, std::size_t 
         else
           n = std::snprintf(buf, sizeof buf, spec.c_str(),
                             a.kind == FormatArg::Kind::Unsigned ? a.u : static_cast<unsigned long long>(a.i));
-        if (n < 0 || n >= static_cast<int>(sizeof buf)) misuse(fmt, "an integer field wider than 95 characters");
+        if (n < 0 || n >= static_cast<int>(sizeof buf))
+          misuse(fmt, "an integer field wider than 95 characters");
         out.append(buf, static_cast<std::size_t>(n));
         break;
       }
@@ -213,7 +249,7 @@ std::string formatArgs(std::string_view fmt, const FormatArg* args, std::size_t 
         break;
       }
       default:
-        misuse(fmt, std::string("the conversion %") + sp.conv + " is not supported");
+        misuse(fmt, "the conversion " + conversion(sp.conv) + " is not supported");
     }
   }
   if (next != count) misuse(fmt, "more arguments than conversions");

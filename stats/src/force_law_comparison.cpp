@@ -2,29 +2,25 @@
 #include "elaston/stats/force_law_comparison.h"
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "elaston/stats/errors.h"
 #include "elaston/stats/format.h"
 #include "validate.h"
+#include "elaston/text/numbers.h"
 
 namespace elaston::stats {
 namespace {
 
 std::string num(double v, int digits = 4) {
   if (!std::isfinite(v)) return detail::fmt(v);
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
+  return text::format("%.*g", digits, v);
 }
 
 std::string fixed(double v, int digits) {
   if (!std::isfinite(v)) return detail::fmt(v);
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
+  return text::format("%.*f", digits, v);
 }
 
 ForceLawScore rowOf(ForceLawKind law, bool ok, const std::string& message, const FitQuality& q,

@@ -3,22 +3,18 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
+#include "elaston/text/numbers.h"
 
 namespace elaston::stats {
 
 std::string figureNumber(double x) {
   if (std::isnan(x)) return "nan";
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  char b[32];
   const double a = std::abs(x);
-  if (a >= 1e-3 && a < 1e5)
-    std::snprintf(b, sizeof b, "%.3g", x);
-  else
-    std::snprintf(b, sizeof b, "%.2e", x);
-  // %.3g writes 1000 as "1e+03"; within [1e-3, 1e5) plain digits read better.
-  if (a >= 1e3 && a < 1e5) std::snprintf(b, sizeof b, "%.0f", x);
-  return b;
+  // %.3g writes 1000 as "1e+03"; within [1e3, 1e5) plain digits read better.
+  if (a >= 1e3 && a < 1e5) return text::format("%.0f", x);
+  if (a >= 1e-3 && a < 1e5) return text::format("%.3g", x);
+  return text::format("%.2e", x);
 }
 
 std::string withError(double value, double error) {
@@ -27,18 +23,14 @@ std::string withError(double value, double error) {
   // The larger of |value| and error sets the notation and the exponent (an error far above the value
   // must not blow up the mantissas).
   const double a = std::max(std::abs(value), error);
-  char b[64];
   if (last >= -6 && last <= 3 && a >= 1e-3 && a < 1e6) {
     const int decimals = std::max(0, -last);
-    std::snprintf(b, sizeof b, "%.*f \u00b1 %.*f", decimals, value, decimals, error);
-  } else {
-    const int k = static_cast<int>(std::floor(std::log10(a)));
-    const double scale = std::pow(10.0, k);
-    const int decimals = std::max(0, k - last);
-    std::snprintf(b, sizeof b, "(%.*f \u00b1 %.*f)e%+03d", decimals, value / scale, decimals, error / scale,
-                  k);
+    return text::format("%.*f \u00b1 %.*f", decimals, value, decimals, error);
   }
-  return b;
+  const int k = static_cast<int>(std::floor(std::log10(a)));
+  const double scale = std::pow(10.0, k);
+  const int decimals = std::max(0, k - last);
+  return text::format("(%.*f \u00b1 %.*f)e%+03d", decimals, value / scale, decimals, error / scale, k);
 }
 
 const char* displayName(ModelKind model) {

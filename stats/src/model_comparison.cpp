@@ -3,11 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "elaston/stats/format.h"
 #include "validate.h"
+#include "elaston/text/numbers.h"
 
 namespace elaston::stats {
 namespace {
@@ -26,9 +26,7 @@ ModelScore scoreOf(ModelKind model, bool ok, const FitQuality& q, std::string no
 }
 
 std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
+  return text::format("%.*f", digits, v);
 }
 
 }  // namespace

@@ -1,18 +1,15 @@
 #include "validate.h"
 
-#include <charconv>
 #include <cmath>
 
 #include "elaston/stats/errors.h"
+#include "elaston/text/numbers.h"
 
 namespace elaston::stats::detail {
 
 std::string fmt(double v) {
   if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
+  return text::shortest(v);
 }
 
 void fail(std::string_view where, const std::string& what) {
