@@ -7,12 +7,16 @@ function(elaston_engine_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE elaston_engine elaston_parallel elaston_warnings GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} PROPERTIES LABELS "engine" DISCOVERY_TIMEOUT 60)
   if(ARG_SLOW)
-    set(labels "engine;slow")
-  else()
-    set(labels "engine")
+    # gtest_discover_tests re-splits its PROPERTIES, so a label list "engine;slow" cannot pass through it
+    # (it became LABELS engine plus a property named slow). It records the discovered names in
+    # ${name}_TESTS; this ctest include file, read after the discovery's own, sets both labels on them.
+    set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+    file(WRITE ${labels_file}
+         "if(DEFINED ${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"engine;slow\")\nendif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 elaston_engine_test(test_sample)
@@ -25,6 +29,11 @@ elaston_engine_test(test_hard_cases)
 elaston_engine_test(test_validation)
 elaston_engine_test(test_friction)
 elaston_engine_test(test_observables)
-# White-box: the pair kernel against the contact law (needs the engine's private header forces.h).
-elaston_engine_test(test_pair_kernel)
-target_include_directories(test_pair_kernel PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+# White-box: the pair kernels against the contact law (need the engine's private header forces.h). Their
+# references are compiled with the engine's floating-point flags (no fused multiply-add), so that a
+# bit-for-bit comparison compares the law and not the compiler's contractions.
+foreach(kernel_test test_pair_kernel test_frictional_kernel)
+  elaston_engine_test(${kernel_test})
+  target_include_directories(${kernel_test} PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+  target_link_libraries(${kernel_test} PRIVATE elaston_fastmath)
+endforeach()

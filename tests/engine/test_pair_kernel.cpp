@@ -1,12 +1,14 @@
 // The frictionless pair kernel (the hot loop, written branch-free) against the contact law written out
 // plainly, bit for bit: touching and non-touching pairs, contact onsets (the partial-step dashpot),
-// with and without the dashpot books. Any reordering of the kernel's arithmetic fails here.
+// with and without the dashpot books. Any reordering of the kernel's arithmetic fails here. The
+// reference calls no engine code: its dashpot is contact_law_reference.h's.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <random>
 
+#include "contact_law_reference.h"
 #include "forces.h"
 
 namespace elaston {
@@ -24,7 +26,7 @@ void referenceForces(const State& s, const detail::ContactParams& p, std::vector
     const double inv = 1.0 / r;
     const Vec3* v = p.dashV;
     const double vn = ((v[i].x - v[j].x) * dx + (v[i].y - v[j].y) * dy + (v[i].z - v[j].z) * dz) * inv;
-    const double fd = detail::dashpotForce(p.gn, vn, delta, p.dt);
+    const double fd = test::referenceDashpot(p.gn, vn, delta, p.dt);
     const double fs = (p.kn * delta + fd) * inv, ds = fd * inv;
     F[i].x += fs * dx, F[i].y += fs * dy, F[i].z += fs * dz;
     F[j].x -= fs * dx, F[j].y -= fs * dy, F[j].z -= fs * dz;
@@ -87,6 +89,25 @@ TEST(PairKernel, MatchesTheContactLawBitForBit) {
   int untouched = 0;
   for (int i = 0; i < N; ++i) untouched += Fr[i].x == 0 && Fr[i].y == 0 && Fr[i].z == 0;
   EXPECT_GT(untouched, 10);
+}
+
+// Proves: the reference dashpot is the law as docs/engine.md states it, -gn vn for a contact held over
+// the whole step window and -gn vn (1/2 + tau/dt), tau = delta/|vn|, for one within a step of its onset
+// (or release): the two forms agree to a few roundings.
+TEST(PlainDashpot, EqualsTheWindowFraction) {
+  std::mt19937_64 rng(11);
+  auto u = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  const double gn = 16, dt = 1e-3;
+  int partial = 0;
+  for (int k = 0; k < 10000; ++k) {
+    const double vn = (u() - 0.5) * 4, delta = u() * 2e-3;
+    const double tau = delta / std::abs(vn);
+    const double law = tau < dt ? -gn * vn * (0.5 + tau / dt) : -gn * vn;
+    const double ref = test::referenceDashpot(gn, vn, delta, dt);
+    partial += tau < dt;
+    ASSERT_NEAR(ref, law, 1e-14 * gn * std::abs(vn) * 1.5) << "vn " << vn << " delta " << delta;
+  }
+  EXPECT_GT(partial, 1000);
 }
 
 }  // namespace
