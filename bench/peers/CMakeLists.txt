@@ -9,7 +9,8 @@ target_link_libraries(peers_compare PRIVATE elaston_stats elaston_warnings)
 
 # The whole chain on a tiny scene (L = 5, p R/Kn = 1e-3, one seed): both codes must converge under the
 # same stopping rule and the KS distance between their force distributions must be finite. Skipped
-# (exit 77) when LAMMPS's `lmp` is not installed (Debian package lammps).
+# (exit 77) when LAMMPS's `lmp` is not installed (Debian package lammps), except in CI (CI set), where
+# that fails.
 if(ELASTON_BUILD_TESTS)
   find_program(ELASTON_PYTHON3 python3)
   if(ELASTON_PYTHON3)
@@ -17,5 +18,13 @@ if(ELASTON_BUILD_TESTS)
              COMMAND ${ELASTON_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/run_peers.py --build ${PROJECT_BINARY_DIR}
                      --out ${CMAKE_CURRENT_BINARY_DIR}/smoke --smoke)
     set_tests_properties(bench.peers.smoke PROPERTIES LABELS "slow;peers" SKIP_RETURN_CODE 77 TIMEOUT 300)
+    # In CI a missing `lmp` must fail the smoke test rather than skip it: the chain run with CI set and a
+    # program name that does not exist says "failed" (and exits 1, which PASS_REGULAR_EXPRESSION accepts).
+    add_test(NAME bench.peers.missing_lmp_fails_in_ci
+             COMMAND ${CMAKE_COMMAND} -E env CI=true ${ELASTON_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/run_peers.py
+                     --build ${PROJECT_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/nolmp --smoke
+                     --lmp elaston-no-such-lmp)
+    set_tests_properties(bench.peers.missing_lmp_fails_in_ci PROPERTIES LABELS "peers" TIMEOUT 60
+                         PASS_REGULAR_EXPRESSION "not found: failed")
   endif()
 endif()

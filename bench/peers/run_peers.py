@@ -16,7 +16,7 @@ Stopping rule (both codes, checked every 50 steps): unbalanced force ratio (mean
 spheres / mean |contact force|) < 1e-3 and every wall stress within 1% of p.
 
 --smoke: the CTest chain (L = 5, p R/Kn = 1e-3, one seed, no throughput); exits 77 when `lmp` is not
-found, 1 when a code does not converge or a KS distance is not finite.
+found outside CI (with CI set, a missing `lmp` fails: exit 1), 1 when a code does not converge or a KS distance is not finite.
 """
 import argparse
 import csv
@@ -454,8 +454,12 @@ def main():
 
     lmp = shutil.which(a.lmp)
     if not lmp:
-        log("LAMMPS (%s) not found: skipped (apt-get install lammps)" % a.lmp)
-        return SKIP if a.smoke else 1
+        # In CI (CI set) LAMMPS is a test dependency that scripts/install-deps.sh installs: missing, it fails.
+        if a.smoke and not os.environ.get("CI"):
+            log("LAMMPS (%s) not found: skipped (apt-get install lammps)" % a.lmp)
+            return SKIP
+        log("LAMMPS (%s) not found: failed (apt-get install lammps; scripts/install-deps.sh installs it)" % a.lmp)
+        return 1
     export = os.path.join(a.build, "bench", "peers", "peers_export")
     compare = os.path.join(a.build, "bench", "peers", "peers_compare")
     for t in (export, compare):
