@@ -1,6 +1,8 @@
 // QtChartsFigureRenderer: exact sizes, series drawn where the data say, log axes with points <= 0,
 // SVG output, atomic writes and errors that name the path.
 #include <gtest/gtest.h>
+#include <sched.h>
+#include <sys/mount.h>
 #include <unistd.h>
 
 #include <QDir>
@@ -11,7 +13,9 @@
 #include <QRegularExpression>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <thread>
 
@@ -230,18 +234,38 @@ TEST(FigureRenderer, UnwritablePathThrowsNamingItAndKeepsTheOlderFile) {
   EXPECT_EQ(entries(dir.path()), QStringList{"figure.png"});
 }
 
+// Makes `dir` unwritable for this process. Root ignores directory permissions, so as root (CI runs as root)
+// the directory becomes a read-only bind mount in a mount namespace of this process's own (each test runs
+// in a process of its own under CTest; nothing outside the process sees the mount). Returns what failed.
+static std::string makeUnwritable(const QString& dir) {
+  if (geteuid() != 0)
+    return QFile::setPermissions(dir, QFile::ReadOwner | QFile::ExeOwner) ? "" : "chmod failed";
+  const std::string d = dir.toStdString();
+  if (::unshare(CLONE_NEWNS) != 0) return std::string("unshare(CLONE_NEWNS): ") + std::strerror(errno);
+  if (::mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0)
+    return std::string("mount private: ") + std::strerror(errno);
+  if (::mount(d.c_str(), d.c_str(), nullptr, MS_BIND, nullptr) != 0)
+    return std::string("bind mount: ") + std::strerror(errno);
+  if (::mount(nullptr, d.c_str(), nullptr, MS_REMOUNT | MS_BIND | MS_RDONLY, nullptr) != 0)
+    return std::string("remount read-only: ") + std::strerror(errno);
+  return {};
+}
+
 TEST(FigureRenderer, ReadOnlyDirectoryKeepsTheOlderFile) {
-  if (geteuid() == 0) GTEST_SKIP() << "root writes into read-only directories";
   QTemporaryDir dir;
   const std::string png = (dir.path() + "/figure.png").toStdString();
   writeText(png, "older figure");
-  ASSERT_TRUE(QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::ExeOwner));
+  const std::string failed = makeUnwritable(dir.path());
+  ASSERT_EQ(failed, "") << "the directory could not be made unwritable";
+  // The directory is unwritable indeed (a write that succeeded would prove nothing).
+  ASSERT_FALSE(QFile(dir.path() + "/probe").open(QIODevice::WriteOnly));
   try {
     charts::QtChartsFigureRenderer().write(diagonalSpec(400, 300), png, "");
     ADD_FAILURE() << "no exception";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(png), std::string::npos) << e.what();
   }
+  if (geteuid() == 0) ::umount2(dir.path().toStdString().c_str(), MNT_DETACH);
   QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
   EXPECT_EQ(readAll(png), "older figure");
   EXPECT_EQ(entries(dir.path()), QStringList{"figure.png"});
