@@ -56,6 +56,8 @@ std::size_t autoBinCount(std::span<const double> values, double lo, double hi, s
   } else {
     bins = std::ceil(std::log2(static_cast<double>(n))) + 1.0;
   }
+  // Compared as a double first: a range of 1e28 bin widths does not fit a size_t (undefined behaviour).
+  if (bins >= static_cast<double>(upper)) return upper;
   return std::clamp(static_cast<std::size_t>(std::max(1.0, bins)), lower, upper);
 }
 

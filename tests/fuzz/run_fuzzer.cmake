@@ -1,0 +1,33 @@
+# One bounded libFuzzer run (a CTest entry, tests/fuzz/CMakeLists.txt): FUZZER from the committed seeds
+# SEEDS (read only: new inputs go to WORK/corpus, emptied first so that every run starts alike) for SECONDS
+# seconds with seed 1. Fails on any crash, sanitizer report, leak, out-of-memory or an input running longer
+# than 10 s (a hang); the input is then in WORK/artifacts/. The full log is WORK/fuzz.log.
+file(REMOVE_RECURSE ${WORK}/corpus ${WORK}/artifacts)
+file(MAKE_DIRECTORY ${WORK}/corpus ${WORK}/artifacts)
+# The scratch files of the targets (fuzz_support.h) go to a RAM disk when there is one: analyze fsyncs.
+if(IS_DIRECTORY /dev/shm AND NOT DEFINED ENV{TMPDIR})
+  set(ENV{TMPDIR} /dev/shm)
+endif()
+execute_process(
+  COMMAND ${FUZZER} -seed=1 -max_total_time=${SECONDS} -timeout=10 -rss_limit_mb=2048 -max_len=${MAX_LEN}
+          -print_final_stats=1 -artifact_prefix=${WORK}/artifacts/ ${WORK}/corpus ${SEEDS}
+  RESULT_VARIABLE rc
+  OUTPUT_FILE ${WORK}/fuzz.log
+  ERROR_FILE ${WORK}/fuzz.log)
+file(STRINGS ${WORK}/fuzz.log lines)
+# The run's figures (libFuzzer's final statistics) and, on failure, the report.
+foreach(line IN LISTS lines)
+  if(line MATCHES "^(Done |stat::|INFO: seed corpus|==[0-9]+==|SUMMARY|.*runtime error|artifact_prefix|Test unit written|fuzz property)")
+    message("${line}")
+  endif()
+endforeach()
+if(NOT rc EQUAL 0)
+  list(LENGTH lines n)
+  math(EXPR from "${n} - 60")
+  if(from LESS 0)
+    set(from 0)
+  endif()
+  list(SUBLIST lines ${from} 60 tail)
+  list(JOIN tail "\n" tail)
+  message(FATAL_ERROR "${FUZZER} failed (exit ${rc}); the input is in ${WORK}/artifacts/\n${tail}")
+endif()
