@@ -1,6 +1,8 @@
 #include "pipeline/experiment.h"
 
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -15,6 +17,12 @@
 
 #include "elaston/types.h"
 #include "statefile/state_file.h"
+
+// Q_INIT_RESOURCE names the function rcc generates for resources/presets.qrc; it must be called from the
+// global namespace. Calling it also keeps the linker from dropping the resources from this static library.
+static void initPresetResources() {
+  Q_INIT_RESOURCE(presets);
+}
 
 namespace elaston::pipeline {
 namespace {
@@ -533,51 +541,39 @@ void Experiment::validate() const {
                         "\" is not accepted by `elaston run`: a pressure sweep needs \"stress\"");
 }
 
+namespace {
+
+// The presets are the experiment files of resources/presets/, compiled into this library through
+// resources/presets.qrc; each is read over the built-in defaults. Read once (`elaston keys` asks for every
+// preset once per key); a file that does not parse is refused with its name and the key.
+const std::map<std::string, Experiment>& presets() {
+  static const std::map<std::string, Experiment> all = [] {
+    initPresetResources();
+    std::map<std::string, Experiment> m;
+    const QDir dir(QStringLiteral(":/presets"));
+    for (const QString& file : dir.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
+      m.emplace(QFileInfo(file).completeBaseName().toStdString(),
+                loadExperiment(dir.filePath(file).toStdString(), Experiment{}));
+    if (m.empty()) throw PipelineError("no presets compiled in (resources/presets.qrc is empty)");
+    return m;
+  }();
+  return all;
+}
+
+}  // namespace
+
 Experiment preset(const std::string& name) {
-  Experiment e;
-  if (name == "paper") {
-    e.name = "paper";
-    e.sample.lx = e.sample.ly = e.sample.lz = 10;
-    e.sample.diameter = 1;
-    e.sample.keep = 0.8;
-    e.config.material.kn = 1e4;
-    e.config.material.gn = 16;
-    e.config.material.density = 1;
-    e.config.material.mu = 0;
-    // From the speed-against-error study (docs/performance.md, "Speed against error"): with FIRE, the
-    // engine's dtFactor 0.15 ends 6% (1.5 lattice standard errors) below the converged reference beta at
-    // p = 10, while 0.1 stays within 0.6 of them at p = 10 and p = 52 for about the same steps.
-    e.config.integration.dtFactor = 0.1;
-    // The study needs the elastons, the volumes and the wall work, not the dashpots' column of the
-    // energy ledger: without it a step costs ~20% less and the trajectory is the same bit for bit (the
-    // blow-up checks still see NaN, escapes and energy above the work done). `--set
-    // integration.exactEnergyBooks=true` brings the column back.
-    e.config.integration.exactEnergyBooks = false;
-    e.sweep.pressureFrom = 1;
-    e.sweep.pressureTo = 100;
-    e.sweep.pressureCount = 8;
-    e.sweep.samples = 8;
-    e.sweep.seed = 1;
-    return e;
-  }
-  if (name == "quick") {
-    e = preset("paper");
-    e.name = "quick";
-    e.sample.lx = e.sample.ly = e.sample.lz = 6;
-    e.sweep.pressureFrom = 10;
-    e.sweep.pressureTo = 100;
-    e.sweep.pressureCount = 3;
-    e.sweep.samples = 2;
-    e.outputs.bootstrapReplicas = 20;
-    return e;
-  }
+  const auto& all = presets();
+  if (const auto it = all.find(name); it != all.end()) return it->second;
   std::string list;
   for (auto& n : presetNames()) list += (list.empty() ? "" : ", ") + n;
   throw PipelineError("unknown preset '" + name + "': accepted " + list);
 }
 
 std::vector<std::string> presetNames() {
-  return {"paper", "quick"};
+  std::vector<std::string> names;
+  for (auto& [n, e] : presets()) names.push_back(n);
+  return names;
 }
 
 Experiment parseExperiment(const std::string& jsonText, const Experiment& base, const std::string& origin) {
