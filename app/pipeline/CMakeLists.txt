@@ -1,8 +1,13 @@
 # The pipeline: experiments, runs, sweeps, exporters and the report. Qt Core (JSON) only: no widgets, so the
 # same library drives the headless command line and the GUI.
+# The presets are the experiment files of resources/presets/, compiled in (resources/presets.qrc): the
+# program needs no file beside it.
+qt_add_resources(elaston_preset_resources ${PROJECT_SOURCE_DIR}/resources/presets.qrc)
 add_library(elaston_pipeline STATIC experiment.cpp files.cpp sample_run.cpp sweep.cpp analysis.cpp outputs.cpp
-                                    report.cpp speed_study.cpp)
+                                    report.cpp speed_study.cpp ${elaston_preset_resources})
 target_include_directories(elaston_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(elaston_pipeline PUBLIC elaston_engine elaston_stats elaston_statefile elaston_pipeline_spec
                                               Qt6::Core Threads::Threads PRIVATE elaston_parallel elaston_warnings)
 target_compile_definitions(elaston_pipeline PRIVATE ELASTON_VERSION="${PROJECT_VERSION}")
+# Contact files from other codes (elaston analyze), read and checked row by row.
+target_sources(elaston_pipeline PRIVATE contacts.cpp)
