@@ -179,6 +179,7 @@ CsvTable parseCsv(const std::string& text, const std::string& origin) {
                           std::to_string(cells.size()) + " cells, the header has " +
                           std::to_string(t.header.size()));
     t.rows.push_back(std::move(cells));
+    t.lines.push_back(lineNo);
   }
   if (!haveHeader) throw PipelineError(origin + ": no header line (the file is empty)");
   return t;

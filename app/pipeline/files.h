@@ -44,6 +44,7 @@ class DirectoryLock {
 struct CsvTable {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
+  std::vector<std::size_t> lines;  ///< the line of the text each row came from (from 1), for messages
   /// Index of a column by name (case-insensitive), or -1.
   int column(const std::string& name) const;
 };

@@ -103,6 +103,22 @@ std::string rowText(double pressure, double work, const Row& r, const PressureEx
 std::vector<Row> rowsOf(const stats::SampleAnalysis& pooled, const PressureExtras& x) {
   std::vector<Row> rows;
   const auto& ml = pooled.ml;
+  // Laws that could not be fitted at all (too few contacts, all equal): a row each, ok = 0, the reason.
+  auto notFitted = [&](const char* model, const char* method, const char* variable, const std::string& why) {
+    Row r;
+    r.model = model, r.method = method, r.variable = variable, r.n = pooled.contacts, r.note = why;
+    rows.push_back(r);
+  };
+  if (ml.scores.empty() && !pooled.message.empty())
+    for (auto m : {stats::ModelKind::BoseEinstein, stats::ModelKind::MaxwellBoltzmann, stats::ModelKind::Gamma})
+      notFitted(stats::toString(m), "ml", "energy", pooled.message);
+  if (!pooled.letterMessage.empty())
+    for (const char* m : {"BoseEinstein", "MaxwellBoltzmann"})
+      notFitted(m, "letter_histogram", "force", pooled.letterMessage);
+  if (x.forceLaws.scores.empty() && !x.forceLawMessage.empty())
+    for (auto law : {stats::ForceLawKind::BoseEinstein, stats::ForceLawKind::MaxwellBoltzmann,
+                     stats::ForceLawKind::Radjai, stats::ForceLawKind::QModel, stats::ForceLawKind::Mueth})
+      notFitted(stats::toString(law), "ml", "f=F/<F>", x.forceLawMessage);
   for (const auto& sc : ml.scores) {
     Row r;
     r.model = stats::toString(sc.model);

@@ -26,6 +26,18 @@ int main(int argc, char** argv) {
   const char* display = std::getenv("DISPLAY");
   [[maybe_unused]] const bool haveDisplay = display && *display;
   if (args.empty() || args[0] == "gui") {
+    // The arguments first (--help, a bad option): neither needs a display.
+#ifdef HAVE_ELASTON_WINDOW
+    const std::string guiUsage = elaston::window::workbenchUsage();
+#else
+    const std::string guiUsage =
+        "usage: elaston [gui] [--preset NAME] [STATE.h5]\n  (this build has no window: ELASTON_GUI=OFF)\n";
+#endif
+    std::vector<std::string> guiArgs;
+    const int done = elaston::cli::checkGuiArguments(
+        std::vector<std::string>(args.begin() + (args.empty() ? 0 : 1), args.end()), guiUsage, std::cout,
+        std::cerr, guiArgs);
+    if (done >= 0) return done;
 #ifdef HAVE_ELASTON_WINDOW
     if (!haveDisplay) {
       std::cerr << "elaston: no display for the window (DISPLAY is not set).\n"
@@ -33,8 +45,7 @@ int main(int argc, char** argv) {
                 << elaston::cli::usage();
       return 1;
     }
-    return elaston::window::runWorkbench(
-        argc, argv, std::vector<std::string>(args.begin() + (args.empty() ? 0 : 1), args.end()));
+    return elaston::window::runWorkbench(argc, argv, guiArgs);
 #else
     std::cerr << "elaston: this build has no window\n\n" << elaston::cli::usage();
     return args.empty() ? 0 : 1;

@@ -1,8 +1,10 @@
-// Small experiments and temporary directories for the pipeline tests.
+// Small experiments, temporary directories and the `elaston` binary (ELASTON_BIN) for the pipeline tests.
 #pragma once
 
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -55,5 +57,43 @@ inline std::string withoutColumn(const std::string& csv, const std::string& name
   }
   return out;
 }
+
+#ifdef ELASTON_BIN
+/// What a run of the binary gave: its exit status (128 + the signal if one ended it) and its output
+/// (stdout and stderr together).
+struct Result {
+  int status = -1;
+  std::string output;
+};
+
+/// Runs the binary with `args` through the shell (`extraEnv` goes before it: "LC_ALL=de_DE.UTF-8 ",
+/// "env -u DISPLAY "). `renders`: it draws the 3D image (VTK on Mesa), whose GL driver leaks at exit from
+/// an unloaded module no suppression can name, so an ASan build checks everything but leaks there (the
+/// pipeline's own leaks are checked in-process by test_sweep and test_outputs). Other runs pass
+/// --set outputs.image3d=false.
+inline Result run(const std::string& args, bool renders = false, const std::string& extraEnv = "") {
+  // Under ThreadSanitizer: Qt (not instrumented) hands QPainter's buffers to its own pooled threads, and
+  // TSan sees the new and the delete but not Qt's synchronisation; ignore_noninstrumented_modules drops
+  // reports whose frames are all in such libraries (as tests/gui does). No effect in other builds.
+  std::string env = "TSAN_OPTIONS=ignore_noninstrumented_modules=1:halt_on_error=1 ";
+  if (renders) env += "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ";
+  env += extraEnv;
+  const std::string cmd = env + std::string(ELASTON_BIN) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  const int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  return r;
+}
+#endif
+
+/// The --set options of a one-pressure study of ~100 spheres with no figures (append --set sweep.samples).
+inline const std::string kSmallStudy =
+    " --set sample.lx=5 --set sample.ly=5 --set sample.lz=5 --set sweep.pressures=[50] "
+    "--set outputs.bootstrapReplicas=0 --set outputs.figures=false --set outputs.image3d=false --quiet";
 
 }  // namespace elaston::testing

@@ -21,39 +21,14 @@
 #include "program/cli.h"
 
 using namespace elaston::pipeline;
+using elaston::testing::kSmallStudy;
+using elaston::testing::Result;
+using elaston::testing::run;
 using elaston::testing::TempDir;
 using elaston::testing::withoutColumn;
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int status = -1;
-  std::string output;
-};
-
-/// Runs the binary. `renders`: it draws the 3D image (VTK on Mesa), whose GL driver leaks at exit from an
-/// unloaded module no suppression can name, so an ASan build checks everything but leaks there (the
-/// pipeline's own leaks are checked in-process by test_sweep and test_outputs). Other runs pass
-/// --set outputs.image3d=false.
-Result run(const std::string& args, bool renders = false, const std::string& extraEnv = "") {
-  // Under ThreadSanitizer: Qt (not instrumented) hands QPainter's buffers to its own pooled threads, and
-  // TSan sees the new and the delete but not Qt's synchronisation; ignore_noninstrumented_modules drops
-  // reports whose frames are all in such libraries (as tests/gui does). No effect in other builds.
-  std::string env = "TSAN_OPTIONS=ignore_noninstrumented_modules=1:halt_on_error=1 ";
-  if (renders) env += "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ";
-  env += extraEnv;
-  const std::string cmd = env + std::string(ELASTON_BIN) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-  return r;
-}
-
 std::size_t distinctColours(const QImage& img) {
   std::set<QRgb> c;
   for (int y = 0; y < img.height(); y += 3)
@@ -226,14 +201,14 @@ TEST(Cli, ShardsRunAtOnceIntoOneDirectoryGiveTheWholeStudy) {
   EXPECT_FALSE(fileExists(d / "third/summary.csv"));
   for (const char* bad : {"0/2", "3/2", "1/10001", "1", "a/2", "1/2/3"}) {
     r = run("run" + common + " --shard " + bad + " --out " + (d / "bad"));
-    EXPECT_EQ(r.status, 1) << bad;
+    EXPECT_EQ(r.status, 2) << bad;
     EXPECT_NE(r.output.find(std::string("--shard ") + bad), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("accepted I/N with integers 1 <= I <= N <= 10000"), std::string::npos)
         << r.output;
     EXPECT_FALSE(fileExists(d / "bad")) << bad;
   }
   r = run("run --from " + (d / "whole/samples/p00_s00/state.h5") + " --shard 1/2 --out " + (d / "from"));
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--shard splits a sweep"), std::string::npos) << r.output;
 }
 
@@ -249,53 +224,49 @@ TEST(Cli, BadExperimentFilesAreRefusedWithTheKey) {
   for (auto& c : cases) {
     writeFileAtomic(d / "exp.json", c.json);
     const Result r = run("run " + (d / "exp.json") + " --out " + (d / "out"));
-    EXPECT_NE(r.status, 0) << c.json;
+    EXPECT_EQ(r.status, 1) << c.json;
     EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.json << "\n" << r.output;
     EXPECT_NE(r.output.find("exp.json"), std::string::npos) << r.output;
   }
   EXPECT_FALSE(fs::exists(d / "out")) << "a refused experiment writes nothing";
   Result r = run("run --preset quick --out " + (d / "o") + " --set material.kn=-5");
-  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("material.kn"), std::string::npos) << r.output;
   r = run("run --preset quick --out " + (d / "o") + " --jobs 0");
-  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("[1, 256]"), std::string::npos) << r.output;
   r = run("run --preset quick");
-  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;
   r = run("run --bogus --out x");
-  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.status, 2);
   EXPECT_EQ(run("run --help").status, 0);
   EXPECT_EQ(run("analyze --help").status, 0);
   EXPECT_EQ(run("--help").status, 0);
-  EXPECT_NE(run("frobnicate").status, 0);
+  EXPECT_EQ(run("frobnicate").status, 2);
   const Result keys = run("keys");
   EXPECT_EQ(keys.status, 0);
   EXPECT_NE(keys.output.find("tolerances.unbalancedForce"), std::string::npos);
   EXPECT_NE(keys.output.find("(quick: 6)"), std::string::npos) << keys.output;
-  EXPECT_NE(run("keys --bogus").status, 0);
+  EXPECT_EQ(run("keys --bogus").status, 2);
   // A bad key points to the command that lists the keys, and that command exists.
   writeFileAtomic(d / "typo.json", R"({"material": {"knn": 1e4}})");
   r = run("run " + (d / "typo.json") + " --out " + (d / "o"));
+  EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("`elaston keys`"), std::string::npos) << r.output;
   r = run("run --preset quick --out " + (d / "o") + " --jobs two");
+  EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("--jobs two is not an integer"), std::string::npos) << r.output;
   // Checked before anything is written, not per sample.
   r = run("run --preset quick --set sample.targetCount=100000 --out " + (d / "tc"));
-  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("sample.targetCount"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d / "tc")) << r.output;
 }
 
-namespace {
-const std::string kSmall =
-    " --set sample.lx=5 --set sample.ly=5 --set sample.lz=5 --set sweep.pressures=[50] "
-    "--set outputs.bootstrapReplicas=0 --set outputs.figures=false --set outputs.image3d=false --quiet";
-}
-
 TEST(Cli, OtherCommandsDoNotWriteIntoAStudy) {
   TempDir d("guard");
-  Result r = run("run --preset paper" + kSmall + " --set sweep.samples=1 --out " + (d / "s"));
+  Result r = run("run --preset paper" + kSmallStudy + " --set sweep.samples=1 --out " + (d / "s"));
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string summary = readFile(d / "s/summary.csv"), fits = readFile(d / "s/fits.csv");
   const std::string state = d / "s/samples/p00_s00/state.h5";
@@ -317,7 +288,7 @@ TEST(Cli, OtherCommandsDoNotWriteIntoAStudy) {
 
 TEST(Cli, FromAStateAtEquilibriumTakesNoStep) {
   TempDir d("fromeq");
-  Result r = run("run --preset paper" + kSmall + " --set sweep.samples=1 --out " + (d / "s"));
+  Result r = run("run --preset paper" + kSmallStudy + " --set sweep.samples=1 --out " + (d / "s"));
   ASSERT_EQ(r.status, 0) << r.output;
   const CsvTable s0 = parseCsv(readFile(d / "s/summary.csv"), "summary.csv");
   r = run("run --from " + (d / "s/samples/p00_s00/state.h5") + " --out " + (d / "c"));
@@ -338,7 +309,7 @@ TEST(Cli, FromAStateAtEquilibriumTakesNoStep) {
 TEST(Cli, ASampleWhoseFilesCannotBeWrittenLeavesTheStudyAsItWas) {
   TempDir d("exportfail");
   const std::string args =
-      "run --preset paper" + kSmall + " --set sweep.samples=2 --jobs 1 --out " + (d / "s");
+      "run --preset paper" + kSmallStudy + " --set sweep.samples=2 --jobs 1 --out " + (d / "s");
   Result r = run(args);
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string summary = readFile(d / "s/summary.csv"), fits = readFile(d / "s/fits.csv"),
@@ -436,133 +407,4 @@ TEST(Cli, CorruptOrForeignStateFileIsRefused) {
   r = run("gui " + d.path, false, "DISPLAY=:4242 ");
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("(it is not a file)"), std::string::npos) << r.output;
-}
-
-TEST(Cli, AnalyzeReadsContactsFromAnywhere) {
-  TempDir d("analyze");
-  const Result q =
-      run("run --preset quick --set outputs.figures=false --set outputs.image3d=false "
-          "--set outputs.network=false --out " +
-          (d / "q") + " --quiet");
-  ASSERT_EQ(q.status, 0) << q.output;
-  const std::string contacts = d / "q/samples/p02_s00/elastons.csv";
-  EXPECT_FALSE(fileExists(d / "q/samples/p02_s00/network.vtkhdf")) << "outputs.network = false";
-  Result r = run("analyze " + contacts + " --kn 1e4 --bootstrap 0 --out " + (d / "a"));
-  ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("wall contacts left out"), std::string::npos) << r.output;
-  const CsvTable fits = parseCsv(readFile(d / "a/fits.csv"), "fits.csv");
-  EXPECT_GT(fits.rows.size(), 8u);
-  EXPECT_TRUE(fileExists(d / "a/analysis.json"));
-  EXPECT_TRUE(fileExists(d / "a/figures/force_linlin.png"));
-  // A force-only file from another code (LAMMPS-like) with --kn.
-  std::string text = "# from elsewhere\nid1,id2,force\n";
-  const CsvTable el = parseCsv(readFile(contacts), "el");
-  for (auto& row : el.rows)
-    text += row[0] + "," + row[1] + "," + row[static_cast<std::size_t>(el.column("force"))] + "\n";
-  writeFileAtomic(d / "forces.csv", text);
-  r = run("analyze " + (d / "forces.csv") + " --kn 1e4 --bootstrap 0 --out " + (d / "b"));
-  ASSERT_EQ(r.status, 0) << r.output;
-  // Bad input, each refused with what is wrong named: no usable column; a negative force (row named);
-  // energies needed without --kn; a bad --kn; overlaps only without --kn (the conversion that needs it);
-  // a header and no rows; blank-separated columns (a LAMMPS dump); a binary file (a state.h5 given by
-  // mistake).
-  writeFileAtomic(d / "bad1.csv", "x,y\n1,2\n");
-  writeFileAtomic(d / "bad2.csv", "force\n1\n-2\n");
-  writeFileAtomic(d / "ov.csv", "overlap\n0.001\n");
-  writeFileAtomic(d / "empty.csv", "force\n");
-  writeFileAtomic(d / "blanks.csv", "id1 id2 force\n1 2 0.5\n");
-  const struct {
-    std::string args, expect;
-  } refused[] = {{(d / "bad1.csv") + " --kn 1e4", "force, energy or overlap"},
-                 {(d / "bad2.csv") + " --kn 1e4", "row 2"},
-                 {d / "forces.csv", "--kn"},
-                 {(d / "forces.csv") + " --kn -1", "(0, inf)"},
-                 {(d / "forces.csv") + " --kn abc", "--kn abc is not a number"},
-                 {d / "ov.csv", "E = Kn overlap^2 / 2"},
-                 {(d / "empty.csv") + " --kn 1e4", "empty.csv: no contacts"},
-                 {(d / "blanks.csv") + " --kn 1e4", "separated by blanks: accepted comma-separated"},
-                 {(d / "q/samples/p02_s00/state.h5") + " --kn 1e4", "binary file (HDF5)"}};
-  for (const auto& c : refused) {
-    r = run("analyze " + c.args + " --out " + (d / "c"));
-    EXPECT_NE(r.status, 0) << c.args;
-    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.args << "\n" << r.output;
-  }
-  EXPECT_FALSE(fs::exists(d / "c")) << "refused input writes nothing";
-  // The report is HTML: the fits' texts (which name <F>) are escaped.
-  const std::string html = readFile(d / "a/report.html");
-  EXPECT_EQ(html.find("<F>"), std::string::npos);
-  EXPECT_NE(html.find("The letter's procedure"), std::string::npos);
-  // The paragraph that opens with `opening` ("" if there is none).
-  auto paragraph = [&](const std::string& opening) {
-    const auto at = html.find(opening);
-    return at == std::string::npos ? std::string() : html.substr(at, html.find("</p>", at) - at);
-  };
-  // Both laws, weighted and unweighted (the highest R^2 each reaches), beside the letter's numbers.
-  const std::string letterLine = paragraph("<p>The letter's procedure");
-  ASSERT_FALSE(letterLine.empty());
-  EXPECT_NE(letterLine.find("; MB R<sup>2</sup> = "), std::string::npos) << letterLine;
-  EXPECT_NE(letterLine.find("Unweighted (every bin alike"), std::string::npos) << letterLine;
-  EXPECT_NE(letterLine.find("R<sup>2</sup> = 0.999"), std::string::npos) << letterLine;
-  // The tail fit as withError gives it, once (the force comparison's own tail sentence is left out).
-  EXPECT_EQ(html.find("Tail (apart from the table"), std::string::npos);
-  const std::string tailLine = paragraph("<p>Tail above f = ");
-  ASSERT_FALSE(tailLine.empty());
-  EXPECT_NE(tailLine.find("alpha = "), std::string::npos) << tailLine;
-  EXPECT_NE(tailLine.find("&plusmn;"), std::string::npos) << tailLine;
-  EXPECT_EQ(tailLine.find("+-"), std::string::npos) << tailLine;
-  // With replicas, the report gives the bootstrap's p-values and how many replicas they rest on.
-  r = run("analyze " + contacts + " --kn 1e4 --bootstrap 5 --out " + (d / "a5"));
-  ASSERT_EQ(r.status, 0) << r.output;
-  const std::string html5 = readFile(d / "a5/report.html");
-  EXPECT_NE(html5.find("Parametric-bootstrap goodness of fit"), std::string::npos);
-  EXPECT_NE(html5.find("(5 replicas)"), std::string::npos);
-}
-
-TEST(Cli, CtrlCLeavesOnlyCompleteFilesAndResumes) {
-  TempDir d("sigint");
-  const std::string args =
-      "run --preset paper --set sample.lx=6 --set sample.ly=6 --set sample.lz=6 "
-      "--set sweep.pressures=[20,40] --set sweep.samples=4 --set outputs.bootstrapReplicas=0 "
-      "--set outputs.figures=false --set outputs.image3d=false --jobs 2 --quiet --out " +
-      d.path;
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    ::execl("/bin/sh", "sh", "-c",
-            (std::string("exec ") + ELASTON_BIN + " " + args + " >/dev/null 2>&1").c_str(),
-            static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  // Wait for the first finished sample, then interrupt.
-  const auto t0 = std::chrono::steady_clock::now();
-  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
-    if (fileExists(d / "samples/p00_s00/result.json") || fileExists(d / "samples/p00_s01/result.json")) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  ::kill(pid, SIGINT);
-  int st = 0;
-  ::waitpid(pid, &st, 0);
-  ASSERT_TRUE(WIFEXITED(st));
-  const int code = WEXITSTATUS(st);
-  std::size_t complete = 0;
-  for (auto& s : fs::directory_iterator(d / "samples")) {
-    const bool done = fs::exists(s.path() / "result.json");
-    complete += done;
-    for (auto& f : fs::directory_iterator(s.path())) EXPECT_NE(f.path().extension(), ".tmp") << f.path();
-  }
-  if (code == 130) {
-    EXPECT_LT(complete, 8u);
-    EXPECT_FALSE(fileExists(d / "summary.csv")) << "an interrupted sweep writes no summary";
-  } else {
-    EXPECT_EQ(code, 0) << "finished before the interrupt arrived";
-  }
-  const Result r = run(args);
-  ASSERT_EQ(r.status, 0) << r.output;
-  // The finished samples are read back, not run again.
-  EXPECT_NE(
-      r.output.find(std::to_string(8 - complete) + " run now, " + std::to_string(complete) + " read back"),
-      std::string::npos)
-      << r.output;
-  const CsvTable summary = parseCsv(readFile(d / "summary.csv"), "summary.csv");
-  EXPECT_EQ(summary.rows.size(), 8u);
 }
