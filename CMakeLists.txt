@@ -12,6 +12,16 @@ endif()
 option(ELASTON_WERROR "Treat warnings as errors" OFF)
 option(ELASTON_BUILD_TESTS "Build the tests" ON)
 option(ELASTON_BUILD_BENCH "Build the benchmarks" ON)
+# OFF: no window and no 3D view, hence no VTK, OpenGL or X11 (cluster nodes). The engine, stats, the pipeline,
+# the figures (Qt Widgets, Charts and Svg draw offscreen) and the `elaston` command stay.
+option(ELASTON_GUI "Build the window and the 3D view (VTK, OpenGL, X11)" ON)
+# Install layout (GNUInstallDirs): bin/, share/doc/elaston-workbench, share/applications, share/icons.
+include(GNUInstallDirs)
+# GNUInstallDirs names the documentation directory after the project (ElastonWorkbench) unless told
+# otherwise; the package is elaston-workbench.
+if(CMAKE_INSTALL_DOCDIR STREQUAL "${CMAKE_INSTALL_DATAROOTDIR}/doc/${PROJECT_NAME}")
+  set(CMAKE_INSTALL_DOCDIR "${CMAKE_INSTALL_DATAROOTDIR}/doc/elaston-workbench")
+endif()
 # ELASTON_FUZZ (preset "fuzz", clang): only the libraries the readers of outside input need and their
 # libFuzzer targets (tests/fuzz, CTest label fuzz); no widgets, program, tests or benchmarks.
 option(ELASTON_FUZZ "Build the libFuzzer targets of the input readers (clang) and nothing else" OFF)
@@ -43,9 +53,13 @@ if(NOT ELASTON_STATS_ONLY)
 endif()
 add_subdirectory(stats)
 if(NOT ELASTON_STATS_ONLY)
-  # Qt6 (Core for the pipeline; Widgets, Charts, Svg, OpenGLWidgets for widgets/), HDF5 before VTK
-  # (platform.md: otherwise HDF5::HDF5 lacks the C++ library).
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Svg OpenGL OpenGLWidgets Test)
+  # Qt6 (Core for the pipeline; Widgets, Charts, Svg for the figures; OpenGL, OpenGLWidgets for the 3D view),
+  # HDF5 before VTK (platform.md: otherwise HDF5::HDF5 lacks the C++ library).
+  set(elaston_qt_components Core Gui Widgets Charts Svg Test)
+  if(ELASTON_GUI)
+    list(APPEND elaston_qt_components OpenGL OpenGLWidgets)
+  endif()
+  find_package(Qt6 6.4 REQUIRED COMPONENTS ${elaston_qt_components})
   find_package(HDF5 REQUIRED COMPONENTS C CXX)
   set(CMAKE_AUTOMOC ON)
   add_subdirectory(app)
@@ -55,6 +69,11 @@ if(NOT ELASTON_STATS_ONLY)
   if(NOT ELASTON_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/program/CMakeLists.txt)
     add_subdirectory(app/program)
   endif()
+  # The icon, the desktop entry, the presets' experiment files and the .qrc files that compile them in;
+  # `cmake --install` puts the program, these and the documentation in the GNUInstallDirs places.
+  add_subdirectory(resources)
+  install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+  install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md")
   if(ELASTON_FUZZ)
     enable_testing()
     add_subdirectory(tests/fuzz)

@@ -6,7 +6,14 @@ endif()
 add_subdirectory(stats)
 if(NOT ELASTON_STATS_ONLY)
   add_subdirectory(layering)
-  foreach(dir app statefile charts view3d gui resources)
+  # resources: the presets read from resources/presets; install: `cmake --install` into a temporary
+  # prefix; headless: what the ELASTON_GUI=OFF build links. The 3D view's and the window's tests exist only
+  # in the build that has them (ELASTON_GUI).
+  set(elaston_test_dirs app statefile charts resources install headless)
+  if(ELASTON_GUI)
+    list(APPEND elaston_test_dirs view3d gui)
+  endif()
+  foreach(dir ${elaston_test_dirs})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
       add_subdirectory(${dir})
     endif()

@@ -28,8 +28,13 @@ elaston_statefile_test(test_state_roundtrip)
 elaston_statefile_test(test_state_errors)
 
 # The network file is checked with the reader ParaView uses: VTK's vtkHDFReader (IO/HDF module).
-find_package(VTK COMPONENTS CommonCore CommonDataModel IOHDF QUIET)
-if(VTK_FOUND)
+# The ELASTON_GUI=OFF build asks for no VTK at all (the GUI build runs this test).
+if(ELASTON_GUI)
+  find_package(VTK COMPONENTS CommonCore CommonDataModel IOHDF QUIET)
+endif()
+if(NOT ELASTON_GUI)
+  message(STATUS "ELASTON_GUI=OFF: test_network_file (VTK's reader) is left to the GUI build")
+elseif(VTK_FOUND)
   elaston_statefile_test(test_network_file)
   target_link_libraries(test_network_file PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOHDF)
   target_compile_definitions(test_network_file PRIVATE

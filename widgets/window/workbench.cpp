@@ -1,12 +1,19 @@
 #include "window/workbench.h"
 
 #include <QApplication>
+#include <QIcon>
 #include <filesystem>
 #include <iostream>
 
 #include "elaston/view3d/force_network_view.h"
 #include "pipeline/experiment.h"
 #include "window/main_window.h"
+
+// The icon compiled in from resources/icons.qrc (Q_INIT_RESOURCE must be called from the global namespace;
+// calling it keeps the linker from dropping the resource from this static library).
+static void initIconResources() {
+  Q_INIT_RESOURCE(icons);
+}
 
 namespace elaston::window {
 
@@ -68,6 +75,8 @@ int runWorkbench(int argc, char** argv, const std::vector<std::string>& args) {
   QApplication::setOrganizationName(QStringLiteral("Elaston"));
   QApplication::setApplicationName(QStringLiteral("Workbench"));
   QApplication::setApplicationDisplayName(QStringLiteral("Elaston Workbench"));
+  initIconResources();
+  QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/elaston-workbench.svg")));
   MainWindow window(options);
   window.show();
   return app.exec();
