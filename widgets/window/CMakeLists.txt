@@ -13,3 +13,7 @@ target_include_directories(elaston_window PUBLIC ${PROJECT_SOURCE_DIR}/widgets)
 target_link_libraries(elaston_window
   PUBLIC elaston_pipeline elaston_charts elaston_view3d Qt6::Widgets
   PRIVATE elaston_parallel elaston_warnings)
+# The window's icon (resources/icons.qrc; workbench.cpp sets it). Added here: a generated file's rule is
+# seen only by targets of the directory that declares it.
+qt_add_resources(elaston_icon_resources ${PROJECT_SOURCE_DIR}/resources/icons.qrc)
+target_sources(elaston_window PRIVATE ${elaston_icon_resources})
