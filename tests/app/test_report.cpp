@@ -126,7 +126,12 @@ TEST(Report, NothingFittedEndToEnd) {
       out);
   ASSERT_EQ(status, 0) << out;
   const CsvTable fits = parseCsv(readFile(d / "fits.csv"), "fits.csv");
-  EXPECT_TRUE(fits.rows.empty());
+  // Each law not fitted has its row: ok = 0 and the reason (7 contacts, at least 10 needed).
+  EXPECT_FALSE(fits.rows.empty());
+  for (auto& row : fits.rows) {
+    EXPECT_EQ(row.at(static_cast<std::size_t>(fits.column("ok"))), "0");
+    EXPECT_NE(row.at(static_cast<std::size_t>(fits.column("note"))).find("at least"), std::string::npos);
+  }
   const std::string v = section(readFile(d / "report.html"), "<h2>Verdict", "<h2>");
   EXPECT_NE(v.find("Nothing could be fitted"), std::string::npos) << v;
   for (const char* claim : {"borne out", "preferred", "ranges from", "0 of 0", "computed from the fits"})
