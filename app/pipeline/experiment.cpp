@@ -338,6 +338,9 @@ std::string closestKey(const std::string& key) {
   std::string best;
   std::size_t bestD = 4;
   for (auto& f : registry()) {
+    // The distance is at least the difference in length: a key of a megabyte costs no comparison.
+    if ((key.size() > f.key.size() ? key.size() - f.key.size() : f.key.size() - key.size()) >= bestD)
+      continue;
     const std::size_t d = dist(key, f.key);
     if (d < bestD) bestD = d, best = f.key;
   }
