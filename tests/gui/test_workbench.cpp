@@ -1,7 +1,7 @@
 // The workbench window end to end, on screen (Xvfb): start-up sample, a small sample run to equilibrium
 // with finite fits on the charts, live pressure changes, rebuilds, exports, save and open, a screenshot
-// against a committed baseline, the 3D view with its colour bar, the GUI's event-loop latency while 1e4
-// spheres are simulated, clean shutdown mid-run, refused values, and a sweep run from the window.
+// against a committed baseline, the 3D view with its colour bar, refused values, and a sweep run from the
+// window. A running sample's frames, fits and shutdown: test_workbench_run.cpp.
 #include <gtest/gtest.h>
 
 #include <QApplication>
@@ -9,7 +9,6 @@
 #include <QComboBox>
 #include <QDialog>
 #include <QDir>
-#include <QElapsedTimer>
 #include <QFile>
 #include <QImage>
 #include <QLabel>
@@ -35,142 +34,11 @@
 #include "window/control_panel.h"
 #include "window/main_window.h"
 #include "window/session_controller.h"
+#include "workbench_fixture.h"
 
 using namespace elaston;
 using namespace elaston::window;
-
-namespace {
-
-// Pixel helpers
-// -----------------------------------------------------------------------------------------------
-
-int distinctColours(const QImage& in) {
-  const QImage img = in.convertToFormat(QImage::Format_RGB32);
-  QSet<int> c;
-  for (int y = 0; y < img.height(); ++y) {
-    const auto* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
-    for (int x = 0; x < img.width(); ++x)
-      c.insert(((qRed(line[x]) >> 3) << 10) | ((qGreen(line[x]) >> 3) << 5) | (qBlue(line[x]) >> 3));
-  }
-  return static_cast<int>(c.size());
-}
-
-int countNear(const QImage& in, const std::array<double, 3>& rgb01, const std::array<double, 4>& region,
-              double tol = 28) {
-  const QImage img = in.convertToFormat(QImage::Format_RGB32);
-  const int x0 = static_cast<int>(region[0] * img.width()), x1 = static_cast<int>(region[2] * img.width());
-  const int y0 = static_cast<int>((1 - region[3]) * img.height()),
-            y1 = static_cast<int>((1 - region[1]) * img.height());
-  int n = 0;
-  for (int y = std::max(0, y0); y < std::min(img.height(), y1); ++y) {
-    const auto* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
-    for (int x = std::max(0, x0); x < std::min(img.width(), x1); ++x) {
-      const double dr = qRed(line[x]) - 255 * rgb01[0], dg = qGreen(line[x]) - 255 * rgb01[1],
-                   db = qBlue(line[x]) - 255 * rgb01[2];
-      if (std::sqrt(dr * dr + dg * dg + db * db) < tol) ++n;
-    }
-  }
-  return n;
-}
-
-struct ImageDiff {
-  double meanAbs = 0;      ///< mean |difference| per channel, 0..255
-  double farFraction = 0;  ///< pixels whose largest channel difference exceeds 64
-};
-
-ImageDiff compareImages(const QImage& a0, const QImage& b0) {
-  const QImage a = a0.convertToFormat(QImage::Format_RGB32), b = b0.convertToFormat(QImage::Format_RGB32);
-  ImageDiff d;
-  double sum = 0;
-  long far = 0;
-  for (int y = 0; y < a.height(); ++y) {
-    const auto* la = reinterpret_cast<const QRgb*>(a.constScanLine(y));
-    const auto* lb = reinterpret_cast<const QRgb*>(b.constScanLine(y));
-    for (int x = 0; x < a.width(); ++x) {
-      const int dr = std::abs(qRed(la[x]) - qRed(lb[x])), dg = std::abs(qGreen(la[x]) - qGreen(lb[x])),
-                db = std::abs(qBlue(la[x]) - qBlue(lb[x]));
-      sum += dr + dg + db;
-      if (std::max({dr, dg, db}) > 64) ++far;
-    }
-  }
-  const double n = static_cast<double>(a.width()) * a.height();
-  d.meanAbs = sum / (3 * n);
-  d.farFraction = static_cast<double>(far) / n;
-  return d;
-}
-
-std::size_t spheresOf(const SessionSetup& s) {
-  SampleSpec spec = s.experiment.sample;
-  spec.seed = s.task.seed;
-  return buildHcpSample(spec).positions.size();
-}
-
-// The fixture: a window with its own settings file, shown at a fixed size
-// --------------------------------------
-
-class Workbench : public ::testing::Test {
- protected:
-  void SetUp() override {
-    ASSERT_TRUE(dir.isValid());
-    WorkbenchOptions o;
-    o.settingsPath = dir.filePath("settings.ini");
-    w = std::make_unique<MainWindow>(o);
-    w->resize(1280, 860);
-    w->show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(w.get()));
-    ASSERT_TRUE(waitFrame([](const LiveFrame&) { return true; }, 60000)) << "no first frame";
-  }
-  void TearDown() override {
-    if (w) w->close();
-    w.reset();
-  }
-
-  bool waitFrame(const std::function<bool(const LiveFrame&)>& pred, int ms) {
-    return QTest::qWaitFor([&] { return w->shownFrame() && pred(*w->shownFrame()); }, ms);
-  }
-  /// Sets the lattice size and thinning through the panel and waits for the rebuilt sample.
-  void rebuildAt(double L, double keep) {
-    const auto gen = w->shownFrame()->status.generation;
-    w->controlPanel()->sizeBox()->setValue(L);
-    w->controlPanel()->keepBox()->setValue(keep);
-    ASSERT_TRUE(waitFrame([&](const LiveFrame& f) { return f.status.generation > gen; }, 60000))
-        << "no rebuild";
-    // Both edits are coalesced into one rebuild; wait until the last one is the one shown.
-    ASSERT_TRUE(waitFrame(
-        [&](const LiveFrame& f) {
-          return f.status.spheres == static_cast<std::int64_t>(spheresOf(w->currentSetup())) &&
-                 w->currentSetup().experiment.sample.lx == L &&
-                 w->currentSetup().experiment.sample.keep == keep;
-        },
-        60000));
-  }
-  /// Runs to equilibrium and waits for the fits of the resting state.
-  void runToEquilibrium(int ms = 180000) {
-    w->action(MainWindow::Action::Run)->trigger();
-    ASSERT_TRUE(waitFrame(
-        [](const LiveFrame& f) { return !f.status.running && f.status.status == RunStatus::Converged; }, ms))
-        << "not at equilibrium; last status "
-        << (w->shownFrame() ? runStatusName(w->shownFrame()->status.status) : "none") << " at step "
-        << (w->shownFrame() ? w->shownFrame()->status.step : -1);
-    waitFits();
-  }
-  void waitFits() {
-    ASSERT_TRUE(QTest::qWaitFor(
-        [&] {
-          auto f = w->shownFits();
-          auto fr = w->shownFrame();
-          return f && fr && f->generation == fr->status.generation && f->step == fr->status.step;
-        },
-        60000))
-        << "no fits of the shown frame";
-  }
-  double beta() const { return w->shownFits()->energyModels.boseEinstein.beta; }
-
-  QTemporaryDir dir;
-  std::unique_ptr<MainWindow> w;
-};
-
-}  // namespace
+using namespace gui_test;
 
 TEST_F(Workbench, StartsWithThePaperPresetsFirstSampleReadyToRun) {
   const SessionSetup expected = presetSetup("paper");
@@ -504,86 +372,6 @@ TEST_F(Workbench, TheViewIsNotBlankAndShowsTheColourBar) {
   EXPECT_LT(w->view()->drawnChainCount(), all);
 }
 
-TEST_F(Workbench, EventLoopStaysResponsiveWhile1e4SpheresAreSimulated) {
-  rebuildAt(21, 0.8);
-  ASSERT_GE(w->shownFrame()->status.spheres, 10000);
-  // The view draws the strong network only, and says so where there is room for it.
-  EXPECT_TRUE(w->pickLabel()->text().contains("showing the strong force network"))
-      << w->pickLabel()->text().toStdString();
-  w->action(MainWindow::Action::Run)->trigger();
-  ASSERT_TRUE(waitFrame([](const LiveFrame& f) { return f.status.running && f.status.step > 0; }, 60000));
-  // Let the first frames (the first VTK render of a new scene costs ~1 s) and the first fits pass.
-  QTest::qWait(3000);
-  QElapsedTimer clock;
-  clock.start();
-  qint64 last = 0, maxGap = 0;
-  std::vector<qint64> gaps;
-  QTimer tick;
-  tick.setInterval(10);
-  QObject::connect(&tick, &QTimer::timeout, [&] {
-    const qint64 now = clock.elapsed();
-    gaps.push_back(now - last);
-    maxGap = std::max(maxGap, now - last);
-    last = now;
-  });
-  tick.start();
-  const auto step0 = w->shownFrame()->status.step;
-  int frames = 0, fits = 0;
-  auto c1 = QObject::connect(w.get(), &MainWindow::frameShown, [&] { ++frames; });
-  auto c2 = QObject::connect(w.get(), &MainWindow::fitsShown, [&] { ++fits; });
-  QTest::qWait(10000);
-  tick.stop();
-  QObject::disconnect(c1);
-  QObject::disconnect(c2);
-  std::sort(gaps.begin(), gaps.end());
-  const qint64 p99 = gaps.empty() ? 0 : gaps[gaps.size() * 99 / 100];
-  const auto steps = w->shownFrame()->status.step - step0;
-  std::printf(
-      "[ latency ] %lld spheres: GUI event-loop gap max %lld ms, 99th percentile %lld ms over %zu ticks; "
-      "%d frames and %d fits shown in 10 s; %lld steps\n",
-      static_cast<long long>(w->shownFrame()->status.spheres), static_cast<long long>(maxGap),
-      static_cast<long long>(p99), gaps.size(), frames, fits, static_cast<long long>(steps));
-  RecordProperty("max_gap_ms", static_cast<int>(maxGap));
-  RecordProperty("p99_gap_ms", static_cast<int>(p99));
-  // A frame after every check interval that took over 200 ms (a sanitizer build is ~10x slower), else 5 a
-  // second.
-  const auto intervals = steps / w->currentSetup().experiment.config.tolerances.checkInterval;
-  EXPECT_GE(frames, std::min<long long>(10, intervals - 1)) << "frames should arrive a few times a second";
-  EXPECT_GT(fits, 2);
-  EXPECT_GT(steps, 0);
-  EXPECT_LE(frames, 60) << "at most ~5 frames a second";
-  // Generous: the CI machine is shared and noisy. The figure itself is the benchmark.
-  EXPECT_LT(maxGap, 2000);
-}
-
-TEST_F(Workbench, ClosingOrResettingMidRunStopsTheWorkerCleanly) {
-  w->action(MainWindow::Action::Run)->trigger();
-  ASSERT_TRUE(waitFrame([](const LiveFrame& f) { return f.status.running && f.status.step > 0; }, 60000));
-  // Reset mid-run: a new sample, at rest.
-  const auto gen = w->shownFrame()->status.generation;
-  w->action(MainWindow::Action::Reset)->trigger();
-  ASSERT_TRUE(waitFrame([&](const LiveFrame& f) { return f.status.generation > gen; }, 60000));
-  EXPECT_EQ(w->shownFrame()->status.step, 0);
-  EXPECT_FALSE(w->shownFrame()->status.running);
-  // Pause and run again, then close while running.
-  w->action(MainWindow::Action::Run)->trigger();
-  ASSERT_TRUE(waitFrame([](const LiveFrame& f) { return f.status.running && f.status.step > 0; }, 60000));
-  w->action(MainWindow::Action::Pause)->trigger();
-  ASSERT_TRUE(waitFrame([](const LiveFrame& f) { return !f.status.running; }, 30000));
-  const auto paused = w->shownFrame()->status.step;
-  QTest::qWait(300);
-  EXPECT_EQ(w->shownFrame()->status.step, paused);
-  w->action(MainWindow::Action::Run)->trigger();
-  ASSERT_TRUE(
-      waitFrame([&](const LiveFrame& f) { return f.status.running && f.status.step > paused; }, 60000));
-  QElapsedTimer t;
-  t.start();
-  w->close();
-  EXPECT_TRUE(w->controller()->isShutDown());
-  EXPECT_LT(t.elapsed(), 5000);
-  w.reset();
-}
-
 TEST_F(Workbench, OutOfRangeValuesAreRefusedAtTheControl) {
   ControlPanel* c = w->controlPanel();
   const double p = c->pressureBox()->value();
@@ -656,71 +444,6 @@ TEST_F(Workbench, TheSweepDialogSaysWhatItRefusesAndDoesNotGoOnWithTheOldValue) 
   EXPECT_TRUE(checked);
   EXPECT_FALSE(w->sweepRunning());
   EXPECT_FALSE(QDir(dir.filePath("sweep")).exists());
-}
-
-// A blow-up in the window (Kn = 5 at p = 100: p R / Kn = 10). The panel says why and what to do (the
-// status bar's message had no room and was not seen), shows the values of the state the sample went back
-// to (it kept the blown-up ones), and the sample goes on from there (Run stayed disabled for good).
-TEST_F(Workbench, ABlowUpIsExplainedAndTheSampleGoesOnFromItsLastGoodState) {
-  QElapsedTimer clock;
-  clock.start();
-  rebuildAt(5, 0.8);
-  runToEquilibrium();
-  std::printf("[ blow-up ] %lld ms: at rest at p = 1\n", (long long)clock.elapsed());
-  ControlPanel* c = w->controlPanel();
-  const auto gen = w->shownFrame()->status.generation;
-  c->pressureBox()->setValue(100);  // p R / Kn = 5e-3 at Kn = 1e4: relaxes
-  ASSERT_TRUE(waitFrame(
-      [](const LiveFrame& f) {
-        return f.status.pressure == 100 && !f.status.running && f.status.status == RunStatus::Converged;
-      },
-      180000));
-  std::printf("[ blow-up ] %lld ms: p = 100 at rest after step %lld\n", (long long)clock.elapsed(),
-              (long long)w->shownFrame()->status.step);
-  c->knBox()->setValue(5);  // the run goes on at once (it was running): p R / Kn = 10
-  ASSERT_TRUE(waitFrame(
-      [](const LiveFrame& f) { return f.status.status == RunStatus::BlewUp && !f.status.running; }, 120000))
-      << runStatusName(w->shownFrame()->status.status);
-  for (int i = 0; i < 5; ++i) {
-    QCoreApplication::processEvents();
-    QTest::qWait(20);
-  }
-  const LiveStatus back = w->shownFrame()->status;
-  std::printf("[ blow-up ] %lld ms: blew up, back at step %lld\n", (long long)clock.elapsed(),
-              (long long)back.step);
-  EXPECT_EQ(back.generation, gen);  // the same sample, not a rebuild
-  const auto* message = c->findChild<QLabel*>(QStringLiteral("panelMessage"));
-  ASSERT_NE(message, nullptr);
-  EXPECT_TRUE(message->isVisible());
-  const std::string text = message->text().toStdString();
-  EXPECT_NE(text.find("at p = 100, Kn = 5"), std::string::npos) << text;
-  EXPECT_NE(text.find("p R / kn = 10"), std::string::npos) << text;
-  EXPECT_NE(text.find("lower the pressure or raise kn"), std::string::npos) << text;
-  EXPECT_NE(text.find("Back at the last good state: step " + std::to_string(back.step)), std::string::npos)
-      << text;
-  // The panel holds the state's values, as the status and a saved file do.
-  EXPECT_EQ(c->knBox()->value(), back.kn);
-  EXPECT_EQ(c->pressureBox()->value(), back.pressure);
-  EXPECT_EQ(w->currentSetup().experiment.config.material.kn, back.kn);
-  EXPECT_TRUE(w->action(MainWindow::Action::Run)->isEnabled());
-  // What the message asks for: a stiffer contact. The sample goes on from its last good state.
-  c->knBox()->setValue(2e4);
-  w->action(MainWindow::Action::Run)->trigger();
-  ASSERT_TRUE(waitFrame(
-      [](const LiveFrame& f) {
-        return f.status.kn == 2e4 && !f.status.running && f.status.status == RunStatus::Converged;
-      },
-      180000))
-      << runStatusName(w->shownFrame()->status.status) << ": " << w->shownFrame()->status.message;
-  EXPECT_EQ(w->shownFrame()->status.generation, gen);
-  EXPECT_GE(w->shownFrame()->status.step, back.step);
-  std::printf("[ blow-up ] %lld ms: went on to equilibrium at step %lld\n", (long long)clock.elapsed(),
-              (long long)w->shownFrame()->status.step);
-  for (int i = 0; i < 3; ++i) {
-    QCoreApplication::processEvents();
-    QTest::qWait(20);
-  }
-  EXPECT_FALSE(message->isVisible());
 }
 
 TEST_F(Workbench, RunsASweepFromTheWindowIntoTheSameFolderAsElastonRun) {
