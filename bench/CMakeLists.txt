@@ -1,7 +1,7 @@
 # Benchmarks print their figures; they are never timed unit tests (DEVELOPERS.md).
 if(NOT ELASTON_STATS_ONLY)
   add_subdirectory(engine)
-  foreach(dir pipeline view3d peers)
+  foreach(dir pipeline view3d gui peers)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
       add_subdirectory(${dir})
     endif()
