@@ -8,11 +8,12 @@
 //             the run itself, not of its start):
 //             - the GUI thread's event-loop gaps: the time between two ticks of a 10 ms timer (max, 50th,
 //               90th and 99th percentile; issue 5's target: no gap over 100 ms at 1e4 spheres);
-//             - frames/s shown (the worker publishes at most 5 a second), pictures/s drawn by the view,
+//             - frames/s shown (the worker publishes at most 5 a second), new pictures/s on screen (the view
+//               paces them by their cost) and window composes/s (each also redraws the GL view),
 //               fits/s shown, steps/s of the simulation, and the fit worker's time per fit;
 //             - the events the GUI thread handled (each top-level QApplication::notify, timed): the longest
 //               one and the 99th percentile; those that put new fits on the charts and those that drew a
-//               picture: the cost of a live update in place (median, max).
+//               new picture: the cost of a live update in place (median, max).
 //             The observed span runs the application's own event loop (QEventLoop::exec, which blocks for
 //             events as the program does), not QTest::qWait (which polls and sleeps 10 ms at a time).
 //   change    ms from a new pressure typed into the panel (live, mid-run) to the first frame carrying it;
@@ -80,7 +81,8 @@ Spread spreadOf(std::vector<double> v) {
 struct RunFigures {
   std::int64_t spheres = 0;
   Spread gaps, events, fitEvents, pictureEvents;
-  double framesPerSecond = 0, picturesPerSecond = 0, fitsPerSecond = 0, stepsPerSecond = 0;
+  double framesPerSecond = 0, picturesPerSecond = 0, composesPerSecond = 0, fitsPerSecond = 0,
+         stepsPerSecond = 0;
   double fitSeconds = 0;              ///< the fit worker's median time per fit
   double changeMs = -1, closeMs = 0;  ///< changeMs < 0: at rest before the change could be made
   bool closedMidRun = false;
@@ -200,9 +202,17 @@ RunFigures liveRun(double size, double seconds, double warmup) {
     app->fitsShown = true;
     fitSeconds.push_back(f->seconds);
   }));
+  // Every compose of the window swaps the GL view's buffers; one with a snapshot not drawn before shows a
+  // new picture of the packing.
+  std::shared_ptr<const Snapshot> drawn = w->view()->snapshot();
+  int composes = 0;
   links.push_back(QObject::connect(w->view(), &QOpenGLWidget::frameSwapped, [&] {
-    ++pictures;
-    app->pictureShown = true;
+    ++composes;
+    if (auto now = w->view()->snapshot(); now != drawn) {
+      drawn = std::move(now);
+      ++pictures;
+      app->pictureShown = true;
+    }
   }));
   const auto step0 = w->shownFrame()->status.step;
   tick.start();
@@ -223,6 +233,7 @@ RunFigures liveRun(double size, double seconds, double warmup) {
   r.pictureEvents = spreadOf(app->pictureEvents);
   r.framesPerSecond = frames / span;
   r.picturesPerSecond = pictures / span;
+  r.composesPerSecond = composes / span;
   r.fitsPerSecond = fits / span;
   r.stepsPerSecond = static_cast<double>(w->shownFrame()->status.step - step0) / span;
   r.fitSeconds = spreadOf(fitSeconds).p50;
@@ -319,13 +330,16 @@ int main(int argc, char** argv) {
     print(text::format(
         "  event-loop gaps (10 ms timer, %zu ticks): max %.0f ms, 50th %.0f, 90th %.0f, 99th %.0f\n",
         r.gaps.n, r.gaps.max, r.gaps.p50, r.gaps.p90, r.gaps.p99));
-    print(text::format(
-        "  shown: %.2f frames/s, %.2f pictures/s, %.2f fits/s; %.0f steps/s; fit worker %.3f s a fit\n",
-        r.framesPerSecond, r.picturesPerSecond, r.fitsPerSecond, r.stepsPerSecond, r.fitSeconds));
+    print(
+        text::format("  shown: %.2f frames/s, %.2f new pictures/s (%.2f window composes/s), %.2f fits/s; "
+                     "%.0f steps/s; fit "
+                     "worker %.3f s a fit\n",
+                     r.framesPerSecond, r.picturesPerSecond, r.composesPerSecond, r.fitsPerSecond,
+                     r.stepsPerSecond, r.fitSeconds));
     print(
         text::format("  GUI-thread events (%zu): max %.1f ms, 99th %.1f; putting fits on the charts (%zu): "
                      "median %.1f ms, "
-                     "max %.1f; drawing a picture (%zu): median %.1f ms, max %.1f\n",
+                     "max %.1f; drawing a new picture (%zu): median %.1f ms, max %.1f\n",
                      r.events.n, r.events.max, r.events.p99, r.fitEvents.n, r.fitEvents.p50, r.fitEvents.max,
                      r.pictureEvents.n, r.pictureEvents.p50, r.pictureEvents.max));
     const std::string change =
