@@ -3,27 +3,25 @@
 // own width, enums as strings, booleans as h5py's enum (FALSE = 0, TRUE = 1).
 //
 // The configuration, the run clock, FIRE's variables and the ledger are written and read through one
-// field list per struct (a visitor), so a field cannot be written and forgotten on reading.
+// field list per struct (state_fields.h), so a field cannot be written and forgotten on reading. Every
+// non-empty dataset carries a Fletcher32 checksum and the string attributes a sum of their own
+// (hdf5_io.h), so a damaged file is refused instead of loading different numbers.
 #include "statefile/state_file.h"
 
 #include <H5Cpp.h>
-#include <fcntl.h>
-#include <unistd.h>
 
-#include <algorithm>
 #include <array>
-#include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <functional>
 #include <limits>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <system_error>
 #include <tuple>
 #include <vector>
+
+#include "statefile/hdf5_guard.h"
+#include "statefile/hdf5_io.h"
+#include "statefile/state_fields.h"
 
 #ifndef ELASTON_VERSION
 #error "ELASTON_VERSION must be defined by the build (app/statefile/CMakeLists.txt)"
@@ -37,247 +35,17 @@ const char* stateFileProgramVersion() {
 
 namespace {
 
+using namespace h5;      // NOLINT: the HDF5 plumbing of this library
+using namespace fields;  // NOLINT: the field lists
+
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "arrays of Vec3 are written as (N, 3) float64");
 static_assert(std::numeric_limits<double>::is_iec559, "float64 must be IEEE 754");
 static_assert(sizeof(int) == 4, "int fields are written as int32");
 
-/// A problem with the file's content, in words; the entry points prefix the path.
-struct FileProblem : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-// ---------------------------------------------------------------------------------------------------
-// HDF5 session: one lock for all our HDF5 calls (the serial library is not thread-safe), and HDF5's
-// automatic error printing off while we work (errors become exceptions with our own messages). The
-// handler installed before is put back afterwards, since other code in the process shares the library.
-
-std::mutex& hdf5Mutex() {
-  static std::mutex m;
-  return m;
-}
-
-class Hdf5Session {
- public:
-  Hdf5Session() : lock_(hdf5Mutex()) {
-    H5::Exception::getAutoPrint(func_, &data_);
-    H5::Exception::dontPrint();
-  }
-  ~Hdf5Session() {
-    try {
-      H5::Exception::setAutoPrint(func_, data_);
-    } catch (...) {  // cannot fail for a handler that was installed; nothing to do if it does
-    }
-  }
-  Hdf5Session(const Hdf5Session&) = delete;
-  Hdf5Session& operator=(const Hdf5Session&) = delete;
-
- private:
-  std::lock_guard<std::mutex> lock_;
-  H5E_auto2_t func_ = nullptr;
-  void* data_ = nullptr;
-};
-
-herr_t collectError(unsigned /*n*/, const H5E_error2_t* e, void* out) {
-  auto& v = *static_cast<std::vector<std::string>*>(out);
-  if (e != nullptr && e->desc != nullptr && e->desc[0] != '\0') v.emplace_back(e->desc);
-  return 0;
-}
-
-/// What HDF5 said: the innermost message of its error stack (where the problem was found, e.g.
-/// "truncated file: eof = ..."), then the outermost, else the C++ wrapper's message.
-std::string hdf5Detail(const H5::Exception& ex) {
-  std::vector<std::string> msgs;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collectError, &msgs);
-  H5Eclear2(H5E_DEFAULT);
-  std::string out;
-  if (!msgs.empty()) {
-    out = msgs.front();
-    if (msgs.size() > 1 && msgs.back() != msgs.front()) out += " (" + msgs.back() + ")";
-  }
-  const std::string wrapper = ex.getDetailMsg();
-  if (out.empty()) return wrapper.empty() ? std::string("unknown HDF5 error") : wrapper;
-  return out;
-}
-
-// ---------------------------------------------------------------------------------------------------
-// Types. Files always use little-endian IEEE float64 and fixed-width integers; memory uses the native
-// types (the same bytes on x86-64, so no conversion touches a double).
-
-template <class T>
-struct Hdf;
-template <>
-struct Hdf<double> {
-  static const H5::PredType& file() { return H5::PredType::IEEE_F64LE; }
-  static const H5::PredType& mem() { return H5::PredType::NATIVE_DOUBLE; }
-  static constexpr H5T_class_t cls = H5T_FLOAT;
-  static constexpr bool isSigned = true;
-  static constexpr const char* name = "float64";
-};
-template <>
-struct Hdf<std::int32_t> {
-  static const H5::PredType& file() { return H5::PredType::STD_I32LE; }
-  static const H5::PredType& mem() { return H5::PredType::NATIVE_INT32; }
-  static constexpr H5T_class_t cls = H5T_INTEGER;
-  static constexpr bool isSigned = true;
-  static constexpr const char* name = "int32";
-};
-template <>
-struct Hdf<std::int64_t> {
-  static const H5::PredType& file() { return H5::PredType::STD_I64LE; }
-  static const H5::PredType& mem() { return H5::PredType::NATIVE_INT64; }
-  static constexpr H5T_class_t cls = H5T_INTEGER;
-  static constexpr bool isSigned = true;
-  static constexpr const char* name = "int64";
-};
-template <>
-struct Hdf<std::uint64_t> {
-  static const H5::PredType& file() { return H5::PredType::STD_U64LE; }
-  static const H5::PredType& mem() { return H5::PredType::NATIVE_UINT64; }
-  static constexpr H5T_class_t cls = H5T_INTEGER;
-  static constexpr bool isSigned = false;
-  static constexpr const char* name = "uint64";
-};
-
-template <>
-struct Hdf<std::uint8_t> {  // the VTK cell types of the network file
-  static const H5::PredType& file() { return H5::PredType::STD_U8LE; }
-  static const H5::PredType& mem() { return H5::PredType::NATIVE_UINT8; }
-  static constexpr H5T_class_t cls = H5T_INTEGER;
-  static constexpr bool isSigned = false;
-};
-
-/// Variable-length UTF-8 string: h5py reads such an attribute as a Python str.
-H5::StrType utf8Type() {
-  H5::StrType t(H5::PredType::C_S1, H5T_VARIABLE);
-  t.setCset(H5T_CSET_UTF8);
-  return t;
-}
-
-/// h5py's boolean: an enum on int8 with FALSE = 0 and TRUE = 1 (h5py reads it as numpy.bool_).
-H5::EnumType boolType() {
-  H5::EnumType t{H5::IntType(H5::PredType::STD_I8LE)};
-  std::int8_t no = 0, yes = 1;
-  t.insert("FALSE", &no);
-  t.insert("TRUE", &yes);
-  return t;
-}
-
-std::string describeType(const H5::DataType& t) {
-  const std::size_t bits = t.getSize() * 8;
-  switch (t.getClass()) {
-    case H5T_FLOAT:
-      return "float" + std::to_string(bits);
-    case H5T_INTEGER:
-      return std::string(H5Tget_sign(t.getId()) == H5T_SGN_NONE ? "uint" : "int") + std::to_string(bits);
-    case H5T_STRING:
-      return "string";
-    case H5T_ENUM:
-      return "enum";
-    case H5T_COMPOUND:
-      return "compound";
-    default:
-      return "another type";
-  }
-}
-
-template <class T>
-void requireType(const H5::DataType& t, const std::string& where) {
-  const bool ok =
-      t.getClass() == Hdf<T>::cls && t.getSize() == sizeof(T) &&
-      (Hdf<T>::cls != H5T_INTEGER || (H5Tget_sign(t.getId()) != H5T_SGN_NONE) == Hdf<T>::isSigned);
-  if (!ok) throw FileProblem(where + " has type " + describeType(t) + "; expected " + Hdf<T>::name);
-}
-
-std::string shapeText(const std::vector<hsize_t>& dims) {
-  if (dims.empty()) return "() (scalar)";
-  std::string s = "(";
-  for (std::size_t k = 0; k < dims.size(); ++k) s += (k ? ", " : "") + std::to_string(dims[k]);
-  return s + (dims.size() == 1 ? ",)" : ")");
-}
-
-std::vector<hsize_t> extent(const H5::DataSpace& space) {
-  if (space.getSimpleExtentType() == H5S_SCALAR) return {};
-  if (space.getSimpleExtentType() != H5S_SIMPLE) return {0};
-  std::vector<hsize_t> dims(static_cast<std::size_t>(space.getSimpleExtentNdims()));
-  if (!dims.empty()) space.getSimpleExtentDims(dims.data());
-  return dims;
-}
-
-// ---------------------------------------------------------------------------------------------------
-// Writing.
-
-template <class T>
-void putScalar(H5::H5Object& o, const char* name, T v) {
-  H5::Attribute a = o.createAttribute(name, Hdf<T>::file(), H5::DataSpace(H5S_SCALAR));
-  a.write(Hdf<T>::mem(), &v);
-}
-
-template <class T>
-void putAttrArray(H5::H5Object& o, const char* name, const T* v, hsize_t n) {
-  const hsize_t dims[1] = {n};
-  H5::Attribute a = o.createAttribute(name, Hdf<T>::file(), H5::DataSpace(1, dims));
-  a.write(Hdf<T>::mem(), v);
-}
-
-void putString(H5::H5Object& o, const char* name, const std::string& v) {
-  const H5::StrType t = utf8Type();
-  H5::Attribute a = o.createAttribute(name, t, H5::DataSpace(H5S_SCALAR));
-  a.write(t, v);
-}
-
-void putBool(H5::H5Object& o, const char* name, bool v) {
-  const H5::EnumType t = boolType();
-  H5::Attribute a = o.createAttribute(name, t, H5::DataSpace(H5S_SCALAR));
-  const std::int8_t b = v ? 1 : 0;
-  a.write(t, &b);
-}
-
-/// A dataset of rows x cols (cols = 0: one dimension). Empty datasets are created with no write.
-template <class T>
-void putData(H5::Group& g, const char* name, const T* data, hsize_t rows, hsize_t cols = 0) {
-  const hsize_t dims[2] = {rows, cols};
-  H5::DataSet d = g.createDataSet(name, Hdf<T>::file(), H5::DataSpace(cols ? 2 : 1, dims));
-  if (rows > 0) d.write(data, Hdf<T>::mem());
-}
-
-template <class T>
-void putVector(H5::Group& g, const char* name, const std::vector<T>& v) {
-  putData(g, name, v.data(), v.size());
-}
-
-void putVec3(H5::Group& g, const char* name, const std::vector<Vec3>& v) {
-  putData(g, name, v.empty() ? nullptr : &v[0].x, v.size(), 3);
-}
-
-const char* wallModeName(WallMode m) {
-  switch (m) {
-    case WallMode::StressControlled:
-      return "stress_controlled";
-    case WallMode::Fixed:
-      return "fixed";
-    case WallMode::None:
-      return "none";
-  }
-  return "?";
-}
-
-constexpr std::array<WallMode, 3> kWallModes = {WallMode::StressControlled, WallMode::Fixed, WallMode::None};
-
-/// Every relaxation method the engine names (relaxationName gives "?" past the last), so that a method
-/// added to the engine is read without a change here.
-std::vector<Relaxation> relaxationMethods() {
-  std::vector<Relaxation> all;
-  for (int k = 0; k < 256; ++k) {
-    const auto r = static_cast<Relaxation>(k);
-    if (std::strcmp(relaxationName(r), "?") == 0) break;
-    all.push_back(r);
-  }
-  return all;
-}
-
-/// Writes each visited field as an attribute of one group.
+/// Writes each visited field as an attribute of one group (strings added to the file's text sum).
 struct AttrWriter {
   H5::H5Object& o;
+  TextChecksum* text;
   void operator()(const char* n, double v) { putScalar(o, n, v); }
   void operator()(const char* n, int v) { putScalar<std::int32_t>(o, n, v); }
   void operator()(const char* n, std::int64_t v) { putScalar(o, n, v); }
@@ -285,126 +53,9 @@ struct AttrWriter {
   void operator()(const char* n, bool v) { putBool(o, n, v); }
   void operator()(const char* n, const std::array<double, 3>& v) { putAttrArray(o, n, v.data(), 3); }
   void operator()(const char* n, const Vec3& v) { putAttrArray(o, n, &v.x, 3); }
-  void operator()(const char* n, WallMode v) { putString(o, n, wallModeName(v)); }
-  void operator()(const char* n, Relaxation v) { putString(o, n, relaxationName(v)); }
+  void operator()(const char* n, WallMode v) { putString(o, n, wallModeName(v), text); }
+  void operator()(const char* n, Relaxation v) { putString(o, n, relaxationName(v), text); }
 };
-
-// ---------------------------------------------------------------------------------------------------
-// The field lists: one per struct, shared by the writer and the reader. /config uses the engine's own
-// field names (params.h); the other groups use snake_case names (docs/state_h5.md).
-
-template <class M, class V>
-void materialFields(M& m, V& v) {
-  v("kn", m.kn);
-  v("gn", m.gn);
-  v("restitution", m.restitution);
-  v("density", m.density);
-  v("mu", m.mu);
-  v("ktOverKn", m.ktOverKn);
-  v("gtOverGn", m.gtOverGn);
-  v("wallKn", m.wallKn);
-}
-
-template <class W, class V>
-void wallControlFields(W& w, V& v) {
-  v("mode", w.mode);
-  v("stress", w.stress);
-  v("rampTime", w.rampTime);
-  v("massFactor", w.massFactor);
-  v("damping", w.damping);
-  v("dampingRatio", w.dampingRatio);
-}
-
-template <class R, class V>
-void relaxationFields(R& r, V& v) {
-  v("method", r.method);
-  v("viscousZeta", r.viscousZeta);
-  v("localLambda", r.localLambda);
-  v("fireNMin", r.fireNMin);
-  v("fireFInc", r.fireFInc);
-  v("fireFDec", r.fireFDec);
-  v("fireAlpha0", r.fireAlpha0);
-  v("fireFAlpha", r.fireFAlpha);
-  v("fireDtMaxFactor", r.fireDtMaxFactor);
-  v("fire2Delay", r.fire2Delay);
-  v("fire2Alpha0", r.fire2Alpha0);
-  v("fire2DtMaxFactor", r.fire2DtMaxFactor);
-  v("fire2DtMinFactor", r.fire2DtMinFactor);
-  v("preloadLevel", r.preloadLevel);
-  v("preloadStages", r.preloadStages);
-  v("preloadTolerance", r.preloadTolerance);
-}
-
-template <class T, class V>
-void toleranceFields(T& t, V& v) {
-  v("unbalancedForce", t.unbalancedForce);
-  v("kineticRatio", t.kineticRatio);
-  v("wallStress", t.wallStress);
-  v("checkInterval", t.checkInterval);
-  v("maxSteps", t.maxSteps);
-}
-
-template <class I, class V>
-void integrationFields(I& i, V& v) {
-  v("dtFactor", i.dtFactor);
-  v("dt", i.dt);
-  v("skin", i.skin);
-  v("lanes", i.lanes);
-  v("sortSpheres", i.sortSpheres);
-  v("gravity", i.gravity);
-  v("exactEnergyBooks", i.exactEnergyBooks);
-  v("checkpointInterval", i.checkpointInterval);
-}
-
-/// /run: the clock and the scalars of State.
-template <class S, class V>
-void runFields(S& s, V& v) {
-  v("dt0", s.dt0);
-  v("dt", s.dt);
-  v("time", s.time);
-  v("step", s.step);
-  v("sample_seed", s.sampleSeed);
-  v("preload_done", s.preloadDone);
-  v("initial_box_lo", s.initialBox.lo);
-  v("initial_box_hi", s.initialBox.hi);
-}
-
-template <class F, class V>
-void fireFields(F& f, V& v) {
-  v("alpha", f.alpha);
-  v("positive_steps", f.positiveSteps);
-  v("resets", f.resets);
-}
-
-template <class L, class V>
-void ledgerFields(L& e, V& v) {
-  v("kinetic_spheres", e.kineticSpheres);
-  v("kinetic_walls", e.kineticWalls);
-  v("elastic_normal", e.elasticNormal);
-  v("elastic_tangential", e.elasticTangential);
-  v("wall_work", e.wallWork);
-  v("gravity_work", e.gravityWork);
-  v("injected", e.injected);
-  v("dashpot", e.dashpot);
-  v("friction", e.friction);
-  v("wall_damping", e.wallDamping);
-  v("viscous", e.viscous);
-  v("local", e.local);
-  v("fire", e.fire);
-}
-
-template <class M, class V>
-void metaFields(M& m, V& v) {
-  v("program_version", m.programVersion);
-  v("experiment_json", m.experimentJson);
-  v("sample_id", m.sampleId);
-  v("pressure", m.pressure);
-  v("seed", m.seed);
-  v("status", m.status);
-}
-
-constexpr std::array<const char*, 6> kWallListNames = {"wall_xlo", "wall_xhi", "wall_ylo",
-                                                       "wall_yhi", "wall_zlo", "wall_zhi"};
 
 // ---------------------------------------------------------------------------------------------------
 // Consistency: what the engine indexes without checking. A state that fails here would read out of
@@ -482,131 +133,7 @@ std::optional<std::string> inconsistency(const State& s) {
 }
 
 // ---------------------------------------------------------------------------------------------------
-// Reading.
-
-/// A group being read, with its path for messages.
-class Node {
- public:
-  Node(H5::Group g, std::string path) : g_(std::move(g)), path_(std::move(path)) {}
-
-  std::string sub(const std::string& name) const { return path_ == "/" ? "/" + name : path_ + "/" + name; }
-  bool has(const char* name) const { return g_.nameExists(name); }
-
-  Node child(const char* name) const {
-    if (!has(name)) throw FileProblem("missing group " + sub(name));
-    if (g_.childObjType(name) != H5O_TYPE_GROUP) throw FileProblem(sub(name) + " is not a group");
-    return Node(g_.openGroup(name), sub(name));
-  }
-
-  // Attributes.
-  H5::Attribute attribute(const char* name) const {
-    if (!g_.attrExists(name)) throw FileProblem("missing attribute " + attrWhere(name));
-    return g_.openAttribute(name);
-  }
-  std::string attrWhere(const char* name) const {
-    std::string s = "'";  // built by appends: GCC 12 warns falsely (-Wrestrict) on "'" + std::string
-    s.append(name).append("' of ").append(path_);
-    return s;
-  }
-
-  template <class T>
-  T scalar(const char* name) const {
-    const H5::Attribute a = attribute(name);
-    requireScalar(a, name);
-    requireType<T>(a.getDataType(), "attribute " + attrWhere(name));
-    T v{};
-    a.read(Hdf<T>::mem(), &v);
-    return v;
-  }
-
-  template <class T, std::size_t M>
-  void array(const char* name, T* out) const {
-    const H5::Attribute a = attribute(name);
-    const auto dims = extent(a.getSpace());
-    if (dims.size() != 1 || dims[0] != M)
-      throw FileProblem("attribute " + attrWhere(name) + " has shape " + shapeText(dims) + "; expected " +
-                        shapeText({M}));
-    requireType<T>(a.getDataType(), "attribute " + attrWhere(name));
-    a.read(Hdf<T>::mem(), out);
-  }
-
-  std::string string(const char* name) const {
-    const H5::Attribute a = attribute(name);
-    requireScalar(a, name);
-    if (a.getTypeClass() != H5T_STRING)
-      throw FileProblem("attribute " + attrWhere(name) + " has type " + describeType(a.getDataType()) +
-                        "; expected string");
-    std::string s;
-    a.read(a.getStrType(), s);
-    return s;
-  }
-
-  bool boolean(const char* name) const {
-    const H5::Attribute a = attribute(name);
-    requireScalar(a, name);
-    std::int8_t b = -1;
-    const H5::DataType t = a.getDataType();
-    if (t.getClass() == H5T_ENUM && t.getSize() == 1)
-      a.read(boolType(), &b);  // converted by member name: FALSE, TRUE
-    else if (t.getClass() == H5T_INTEGER)
-      a.read(H5::PredType::NATIVE_INT8, &b);
-    else
-      throw FileProblem("attribute " + attrWhere(name) + " has type " + describeType(t) + "; expected bool");
-    if (b != 0 && b != 1) throw FileProblem("attribute " + attrWhere(name) + " is not a boolean (0 or 1)");
-    return b == 1;
-  }
-
-  // Datasets: `rows` rows (any number when rows < 0), cols = 0 for one dimension, else (rows, cols).
-  bool hasData(const char* name) const {
-    if (!has(name)) return false;
-    if (g_.childObjType(name) != H5O_TYPE_DATASET) throw FileProblem(sub(name) + " is not a dataset");
-    return true;
-  }
-
-  template <class T>
-  std::vector<T> data(const char* name, std::int64_t rows, hsize_t cols = 0) const {
-    if (!hasData(name)) throw FileProblem("missing dataset " + sub(name));
-    const H5::DataSet d = g_.openDataSet(name);
-    const auto dims = extent(d.getSpace());
-    const bool shapeOk = dims.size() == (cols ? 2u : 1u) && (!cols || dims[1] == cols) &&
-                         (rows < 0 || dims[0] == static_cast<hsize_t>(rows));
-    if (!shapeOk) {
-      const std::string r = rows < 0 ? "n" : std::to_string(rows);
-      throw FileProblem("dataset " + sub(name) + " has shape " + shapeText(dims) + "; expected (" + r +
-                        (cols ? ", " + std::to_string(cols) + ")" : ",)"));
-    }
-    requireType<T>(d.getDataType(), "dataset " + sub(name));
-    std::vector<T> v(static_cast<std::size_t>(dims[0] * (cols ? cols : 1)));
-    if (!v.empty()) d.read(v.data(), Hdf<T>::mem());
-    return v;
-  }
-
-  std::vector<Vec3> vec3(const char* name, std::int64_t rows) const {
-    const std::vector<double> flat = data<double>(name, rows, 3);
-    std::vector<Vec3> v(flat.size() / 3);
-    if (!v.empty()) std::memcpy(static_cast<void*>(v.data()), flat.data(), flat.size() * sizeof(double));
-    return v;
-  }
-
-  template <class T, std::size_t M>
-  std::array<T, M> fixed(const char* name) const {
-    const std::vector<T> v = data<T>(name, static_cast<std::int64_t>(M));
-    std::array<T, M> a{};
-    std::copy(v.begin(), v.end(), a.begin());
-    return a;
-  }
-
- private:
-  void requireScalar(const H5::Attribute& a, const char* name) const {
-    const auto dims = extent(a.getSpace());
-    if (!(dims.empty() || (dims.size() == 1 && dims[0] == 1)))
-      throw FileProblem("attribute " + attrWhere(name) + " has shape " + shapeText(dims) +
-                        "; expected a scalar");
-  }
-
-  H5::Group g_;
-  std::string path_;
-};
+// Writing and reading.
 
 template <class E, class List>
 E parseEnum(const std::string& s, const List& all, const char* (*nameOf)(E), const std::string& where) {
@@ -640,24 +167,25 @@ struct AttrReader {
 /// AttrWriter plus strings (for /meta).
 struct MetaWriter : AttrWriter {
   using AttrWriter::operator();
-  void operator()(const char* n, const std::string& v) { putString(o, n, v); }
+  void operator()(const char* n, const std::string& v) { putString(o, n, v, text); }
 };
 
 void writeAll(H5::H5File& f, const State& s, const StateFileMeta& meta) {
-  putString(f, "format", kStateFormatName);
+  TextChecksum text;
+  putString(f, "format", kStateFormatName, &text);
   putScalar<std::int32_t>(f, "format_version", kStateFormatVersion);
-  putString(f, "program_version", ELASTON_VERSION);
+  putString(f, "program_version", ELASTON_VERSION, &text);
 
   {
-    H5::Group g = f.createGroup("run");
-    AttrWriter w{g};
+    H5::Group g = createGroup(f, "run");
+    AttrWriter w{g, &text};
     runFields(s, w);
   }
   {
-    H5::Group c = f.createGroup("config");
-    H5::Group m = c.createGroup("material"), wl = c.createGroup("walls"), r = c.createGroup("relaxation"),
-              t = c.createGroup("tolerances"), i = c.createGroup("integration");
-    AttrWriter wm{m}, ww{wl}, wr{r}, wt{t}, wi{i};
+    H5::Group c = createGroup(f, "config");
+    H5::Group m = createGroup(c, "material"), wl = createGroup(c, "walls"), r = createGroup(c, "relaxation"),
+              t = createGroup(c, "tolerances"), i = createGroup(c, "integration");
+    AttrWriter wm{m, &text}, ww{wl, &text}, wr{r, &text}, wt{t, &text}, wi{i, &text};
     materialFields(s.config.material, wm);
     wallControlFields(s.config.walls, ww);
     relaxationFields(s.config.relaxation, wr);
@@ -665,7 +193,7 @@ void writeAll(H5::H5File& f, const State& s, const StateFileMeta& meta) {
     integrationFields(s.config.integration, wi);
   }
   {
-    H5::Group g = f.createGroup("spheres");
+    H5::Group g = createGroup(f, "spheres");
     putVector(g, "id", s.id);
     putVector(g, "radius", s.radius);
     putVector(g, "inv_mass", s.invMass);
@@ -679,7 +207,7 @@ void writeAll(H5::H5File& f, const State& s, const StateFileMeta& meta) {
     if (!s.torque.empty()) putVec3(g, "torque", s.torque);
   }
   {
-    H5::Group g = f.createGroup("walls");
+    H5::Group g = createGroup(f, "walls");
     const WallState& w = s.walls;
     putData(g, "position", w.position.data(), 6);
     putData(g, "velocity", w.velocity.data(), 6);
@@ -691,7 +219,7 @@ void writeAll(H5::H5File& f, const State& s, const StateFileMeta& meta) {
     putScalar(g, "ramp_start", w.rampStart);
   }
   {
-    H5::Group g = f.createGroup("neighbors");
+    H5::Group g = createGroup(f, "neighbors");
     const NeighborList& L = s.list;
     putVector(g, "pi", L.pi);
     putVector(g, "pj", L.pj);
@@ -703,26 +231,28 @@ void writeAll(H5::H5File& f, const State& s, const StateFileMeta& meta) {
     if (!s.history.empty()) putVec3(g, "history", s.history);
   }
   {
-    H5::Group g = f.createGroup("fire");
-    AttrWriter w{g};
+    H5::Group g = createGroup(f, "fire");
+    AttrWriter w{g, &text};
     fireFields(s.fire, w);
   }
   {
-    H5::Group g = f.createGroup("ledger");
-    AttrWriter w{g};
+    H5::Group g = createGroup(f, "ledger");
+    AttrWriter w{g, &text};
     ledgerFields(s.ledger, w);
   }
   {
-    H5::Group g = f.createGroup("meta");
+    H5::Group g = createGroup(f, "meta");
     StateFileMeta m = meta;
     if (m.programVersion.empty()) m.programVersion = ELASTON_VERSION;
-    MetaWriter w{{g}};
+    MetaWriter w{{g, &text}};
     metaFields(m, w);
   }
+  putScalar(f, "text_checksum", text.value());
 }
 
 LoadedState readAll(H5::H5File& f) {
-  const Node root(f.openGroup("/"), "/");
+  Integrity integrity;
+  const Node root(f.openGroup("/"), "/", &integrity);
   // Ours, and a version we read?
   if (!f.attrExists("format"))
     throw FileProblem(
@@ -744,6 +274,11 @@ LoadedState readAll(H5::H5File& f) {
                       (f.attrExists("program_version") ? root.string("program_version") : std::string("?")) +
                       ", this is " + ELASTON_VERSION);
   if (version < 1) throw FileProblem("format_version " + std::to_string(version) + " is not a valid version");
+  // Version 1 (before checksums) is read as it is; from version 2 on every non-empty dataset must carry
+  // Fletcher32 and the string attributes must match text_checksum.
+  const bool checked = version >= 2;
+  integrity.requireChecksums = checked;
+  if (checked) root.string("program_version");  // enters the text sum
 
   LoadedState out;
   State& s = out.state;
@@ -823,6 +358,10 @@ LoadedState readAll(H5::H5File& f) {
     AttrReader r{g};
     metaFields(out.meta, r);
   }
+  if (checked && root.scalar<std::uint64_t>("text_checksum") != integrity.text.value())
+    throw FileProblem(
+        "the string attributes do not match the root attribute text_checksum: the file is damaged (or a "
+        "string was edited; docs/state_h5.md says how to update the sum)");
   return out;
 }
 
@@ -836,175 +375,12 @@ void checkLoadable(const State& s) {
   }
 }
 
-void syncPath(const std::string& p, int flags) {
-  const int fd = ::open(p.c_str(), flags | O_CLOEXEC);
-  if (fd < 0) throw std::system_error(errno, std::generic_category(), "open " + p);
-  const int rc = ::fsync(fd);
-  const int err = errno;
-  ::close(fd);
-  // Directories on some file systems refuse fsync (EINVAL): nothing to flush there.
-  if (rc != 0 && err != EINVAL) throw std::system_error(err, std::generic_category(), "fsync " + p);
-}
-
-}  // namespace
-
-namespace {
-
-/// Writes an HDF5 file atomically: `body` fills `path + ".tmp"`, which is then closed, flushed to disk
-/// and renamed onto `path`. On any failure the temporary file is removed, a file at `path` is left as it
-/// was, and PipelineError says `prefix` + the cause.
-void writeHdf5Atomically(const std::string& path, const std::string& prefix,
-                         const std::function<void(H5::H5File&)>& body) {
-  const std::string tmp = path + ".tmp";
-  // The common mistakes in plain words (HDF5's own text for them is a dump of flags and errno).
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  const std::string folder = parent.empty() ? std::string(".") : parent.string();
-  {
-    std::error_code ec;
-    const auto st = std::filesystem::status(folder, ec);
-    if (!std::filesystem::exists(st))
-      throw PipelineError(prefix + "the folder " + folder + " does not exist");
-    if (!std::filesystem::is_directory(st)) throw PipelineError(prefix + folder + " is not a folder");
-    if (::access(folder.c_str(), W_OK) != 0)
-      throw PipelineError(prefix + "the folder " + folder + " is not writable (" + std::strerror(errno) +
-                          ")");
-  }
-  bool created = false;
-  try {
-    {
-      Hdf5Session session;
-      try {
-        H5::H5File f(tmp, H5F_ACC_TRUNC);
-        created = true;
-        body(f);
-        f.close();
-      } catch (const H5::Exception& e) {
-        throw FileProblem((created ? "" : "cannot create " + tmp + ": ") + hdf5Detail(e));
-      }
-    }
-    syncPath(tmp, O_RDONLY);
-    if (std::rename(tmp.c_str(), path.c_str()) != 0)
-      throw std::system_error(errno, std::generic_category(), "rename " + tmp + " -> " + path);
-    syncPath(folder, O_RDONLY | O_DIRECTORY);
-  } catch (const std::exception& e) {
-    if (created) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-    }
-    throw PipelineError(prefix + e.what());
-  } catch (const H5::Exception& e) {  // not a std::exception; only the session's set-up can throw it here
-    if (created) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-    }
-    throw PipelineError(prefix + hdf5Detail(e));
-  }
-}
-
-/// A fixed-length ASCII string attribute (VTK's HDF reader reads the Type attribute as one).
-void putFixedString(H5::H5Object& o, const char* name, const std::string& v) {
-  H5::StrType t(H5::PredType::C_S1, v.size());
-  t.setStrpad(H5T_STR_NULLPAD);
-  H5::Attribute a = o.createAttribute(name, t, H5::DataSpace(H5S_SCALAR));
-  a.write(t, v.data());
-}
-
 }  // namespace
 
 void writeStateFile(const std::string& path, const State& state, const StateFileMeta& meta) {
   const std::string prefix = "cannot write state file " + path + ": ";
   if (auto e = inconsistency(state)) throw PipelineError(prefix + "inconsistent state: " + *e);
-  writeHdf5Atomically(path, prefix, [&](H5::H5File& f) { writeAll(f, state, meta); });
-}
-
-void writeNetworkFile(const std::string& path, const Snapshot& snap, const NetworkFileMeta& meta) {
-  const std::string prefix = "cannot write network file " + path + ": ";
-  const auto N = static_cast<std::int64_t>(snap.positions.size());
-  if (snap.radii.size() != snap.positions.size())
-    throw PipelineError(prefix + "the snapshot has " + std::to_string(snap.radii.size()) + " radii for " +
-                        std::to_string(N) + " spheres");
-  // Points: the spheres (row = sample id), then one point per wall contact: where the sphere touches
-  // the wall (its centre minus the branch vector). Cells: one line per elaston, in elastons.csv's order.
-  std::vector<Vec3> points(snap.positions);
-  std::vector<double> radius(snap.radii);
-  std::vector<std::int64_t> pointId(static_cast<std::size_t>(N)), contacts(static_cast<std::size_t>(N), 0);
-  for (std::int64_t i = 0; i < N; ++i) pointId[static_cast<std::size_t>(i)] = i;
-  const std::size_t M = snap.elastons.size();
-  std::vector<std::int64_t> connectivity, offsets, bodyA, bodyB;
-  std::vector<std::uint8_t> types(M, 3);  // VTK_LINE
-  std::vector<double> normalForce, tangentialForce, energy, overlap;
-  connectivity.reserve(2 * M), offsets.reserve(M + 1), bodyA.reserve(M), bodyB.reserve(M);
-  normalForce.reserve(M), tangentialForce.reserve(M), energy.reserve(M), overlap.reserve(M);
-  offsets.push_back(0);
-  auto sphere = [&](std::int64_t id) {
-    if (id < 0 || id >= N)
-      throw PipelineError(prefix + "an elaston names sphere " + std::to_string(id) + " of " +
-                          std::to_string(N));
-    return id;
-  };
-  for (const Elaston& e : snap.elastons) {
-    const std::int64_t a = sphere(e.a);
-    std::int64_t b;
-    if (e.b >= 0) {
-      b = sphere(e.b);
-      ++contacts[static_cast<std::size_t>(b)];
-    } else {
-      b = static_cast<std::int64_t>(points.size());
-      points.push_back(snap.positions[static_cast<std::size_t>(a)] - e.branch);
-      radius.push_back(0.0);
-      pointId.push_back(e.b);
-      contacts.push_back(1);
-    }
-    ++contacts[static_cast<std::size_t>(a)];
-    connectivity.push_back(a);
-    connectivity.push_back(b);
-    offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
-    bodyA.push_back(e.a);
-    bodyB.push_back(e.b);
-    normalForce.push_back(e.normalForce);
-    tangentialForce.push_back(e.tangentialForce);
-    energy.push_back(e.energy);
-    overlap.push_back(e.overlap);
-  }
-  writeHdf5Atomically(path, prefix, [&](H5::H5File& f) {
-    // VTKHDF 1.0, an UnstructuredGrid in one piece (docs/network_vtkhdf.md).
-    H5::Group v = f.createGroup("VTKHDF");
-    const std::int64_t version[2] = {1, 0};
-    putAttrArray(v, "Version", version, 2);
-    putFixedString(v, "Type", "UnstructuredGrid");
-    const std::int64_t nPoints = static_cast<std::int64_t>(points.size()),
-                       nCells = static_cast<std::int64_t>(M),
-                       nConn = static_cast<std::int64_t>(connectivity.size());
-    putData(v, "NumberOfPoints", &nPoints, 1);
-    putData(v, "NumberOfCells", &nCells, 1);
-    putData(v, "NumberOfConnectivityIds", &nConn, 1);
-    putVec3(v, "Points", points);
-    putVector(v, "Types", types);
-    putVector(v, "Offsets", offsets);
-    putVector(v, "Connectivity", connectivity);
-    H5::Group pd = v.createGroup("PointData");
-    putVector(pd, "radius", radius);
-    putVector(pd, "id", pointId);
-    putVector(pd, "contacts", contacts);
-    H5::Group cd = v.createGroup("CellData");
-    putVector(cd, "normal_force", normalForce);
-    putVector(cd, "tangential_force", tangentialForce);
-    putVector(cd, "energy", energy);
-    putVector(cd, "overlap", overlap);
-    putVector(cd, "body_a", bodyA);
-    putVector(cd, "body_b", bodyB);
-    // Outside /VTKHDF (ignored by VTK's reader): what the file is and where it came from.
-    H5::Group m = f.createGroup("elaston");
-    putString(m, "format", "elaston-network");
-    putScalar(m, "format_version", std::int32_t{1});
-    putString(m, "program_version", ELASTON_VERSION);
-    putString(m, "sample_id", meta.sampleId);
-    putScalar(m, "pressure", meta.pressure);
-    putScalar(m, "kn", meta.kn);
-    putScalar(m, "spheres", N);
-    putAttrArray(m, "box_lo", &snap.observables.box.lo.x, 3);
-    putAttrArray(m, "box_hi", &snap.observables.box.hi.x, 3);
-  });
+  writeAtomically(path, prefix, [&](H5::H5File& f) { writeAll(f, state, meta); });
 }
 
 LoadedState readStateFile(const std::string& path) {
@@ -1015,29 +391,30 @@ LoadedState readStateFile(const std::string& path) {
   if (!std::filesystem::is_regular_file(st)) throw PipelineError(prefix + "not a regular file");
   LoadedState out;
   try {
-    Hdf5Session session;
+    Session session;
     bool isHdf5 = false;
     try {
       isHdf5 = H5::H5File::isHdf5(path);
     } catch (const H5::Exception& e) {
-      throw FileProblem("cannot be opened: " + hdf5Detail(e));
+      throw FileProblem("cannot be opened: " + detail(e));
     }
     if (!isHdf5) throw FileProblem("not an HDF5 file (no HDF5 signature)");
+    if (auto damage = damagedGlobalHeap(path)) throw FileProblem("damaged HDF5 file: " + *damage);
     H5::H5File f;
     try {
       f.openFile(path, H5F_ACC_RDONLY);
     } catch (const H5::Exception& e) {
-      throw FileProblem("damaged or truncated HDF5 file: " + hdf5Detail(e));
+      throw FileProblem("damaged or truncated HDF5 file: " + detail(e));
     }
     try {
       out = readAll(f);
     } catch (const H5::Exception& e) {
-      throw FileProblem("damaged HDF5 file: " + hdf5Detail(e));
+      throw FileProblem("damaged HDF5 file: " + detail(e));
     }
   } catch (const FileProblem& e) {
     throw PipelineError(prefix + e.what());
   } catch (const H5::Exception& e) {  // the session's set-up, or a call outside the guarded blocks
-    throw PipelineError(prefix + hdf5Detail(e));
+    throw PipelineError(prefix + detail(e));
   }
   try {
     checkLoadable(out.state);

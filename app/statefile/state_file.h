@@ -23,9 +23,10 @@ struct PipelineError : std::runtime_error {
 };
 
 /// Root attributes of a state file: format = kStateFormatName, format_version = kStateFormatVersion.
-/// A reader refuses another format and any newer version.
+/// A reader refuses another format and any newer version. Version 2 added the checksums (Fletcher32 on
+/// every non-empty dataset, text_checksum over the string attributes); version 1 files still load.
 inline constexpr const char* kStateFormatName = "elaston-state";
-inline constexpr int kStateFormatVersion = 1;
+inline constexpr int kStateFormatVersion = 2;
 
 /// ELASTON_VERSION of this build: the root attribute program_version of every file it writes.
 const char* stateFileProgramVersion();
@@ -39,9 +40,10 @@ struct StateFileMeta {
   std::string status;          ///< run status when written ("Converged", "StepLimit", ...)
 };
 
-/// Writes atomically: `path + ".tmp"` then rename. Throws PipelineError naming the path on failure;
-/// an existing file at `path` is then left as it was (and the temporary file is removed). A state that
-/// could not be read back (inconsistent array sizes, indices out of range) is refused before writing.
+/// Writes atomically: `path + ".tmp"` then rename. Every non-empty dataset carries a Fletcher32 checksum.
+/// Throws PipelineError naming the path on failure; an existing file at `path` is then left as it was (and
+/// the temporary file is removed). A state that could not be read back (inconsistent array sizes, indices out
+/// of range) is refused before writing.
 void writeStateFile(const std::string& path, const State& state, const StateFileMeta& meta);
 
 /// Where a network file came from (the `/elaston` group's attributes).
@@ -55,7 +57,7 @@ struct NetworkFileMeta {
 /// (samples/<id>/network.vtkhdf): ParaView opens it as it is, h5py reads it as plain HDF5. Points are the
 /// spheres (row = sample id) and the wall contact points, cells one line per elaston in elastons.csv's
 /// order, with the forces and energies as cell data (docs/network_vtkhdf.md). Written atomically like a
-/// state file; throws PipelineError naming the path.
+/// state file, every dataset with a Fletcher32 checksum; throws PipelineError naming the path.
 void writeNetworkFile(const std::string& path, const Snapshot& snapshot, const NetworkFileMeta& meta);
 
 struct LoadedState {
@@ -64,7 +66,8 @@ struct LoadedState {
 };
 
 /// Throws PipelineError (naming the path and what is wrong: not HDF5, not an Elaston state file, a
-/// newer format version, a missing or mis-sized dataset, an invalid parameter) on anything it cannot
+/// newer format version, a missing or mis-sized dataset, a dataset whose checksum fails, damaged HDF5
+/// metadata, string attributes that fail text_checksum, an invalid parameter) on anything it cannot
 /// load exactly.
 LoadedState readStateFile(const std::string& path);
 

@@ -4,7 +4,11 @@
 #                         reading a written file as docs/state_h5.md shows (skipped when no python3 with
 #                         h5py is found: apt-get install python3-h5py python3-numpy)
 #   test_state_errors     bad files refused with a message naming the problem; failed writes leave the
-#                         old file as it was
+#                         old file as it was (also as root: see its AsUnprivileged / read-only mount)
+#   test_state_damage     bytes flipped all over a real state file: refused naming what failed (a
+#                         dataset's Fletcher32 checksum, HDF5's metadata checksums, text_checksum) or
+#                         harmless, never a crash, hang or different state; the chunk layout; files of
+#                         format_version 1 (data/state_format1.h5, written before the checksums) load
 #   test_network_file     network.vtkhdf read back by VTK's own VTKHDF reader (ParaView's) as the spheres
 #                         and the contact network of the snapshot it was written from
 if(NOT TARGET elaston_statefile)
@@ -20,12 +24,15 @@ function(elaston_statefile_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     ELASTON_STATE_DOC="${PROJECT_SOURCE_DIR}/docs/state_h5.md"
-    ELASTON_H5PY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/read_state_h5py.py")
+    ELASTON_H5PY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/read_state_h5py.py"
+    ELASTON_H5PY_EDIT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/edit_state_h5py.py"
+    ELASTON_STATEFILE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(${name} PROPERTIES LABELS "app" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 elaston_statefile_test(test_state_roundtrip)
 elaston_statefile_test(test_state_errors)
+elaston_statefile_test(test_state_damage)
 
 # The network file is checked with the reader ParaView uses: VTK's vtkHDFReader (IO/HDF module).
 # The ELASTON_GUI=OFF build asks for no VTK at all (the GUI build runs this test).

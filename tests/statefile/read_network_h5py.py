@@ -9,6 +9,7 @@ exit 0 when everything matches, 1 (with a message) otherwise.
 """
 import sys
 
+import h5py
 import numpy as np
 from doc_block import run_first_python_block
 
@@ -39,6 +40,14 @@ def main():
         fail("sum of energies %.17g, expected %.17g" % (total, energy_sum))
     if ns["branch"].shape != (m, 3):
         fail("branch: shape %s" % (ns["branch"].shape,))
+    with h5py.File(path, "r") as f:
+        unchecked = []
+        f.visititems(lambda name, obj: unchecked.append(name) if isinstance(obj, h5py.Dataset)
+                     and obj.size > 0 and not obj.fletcher32 else None)
+        if unchecked:
+            fail("datasets without Fletcher32: %s" % ", ".join(unchecked))
+        if int(f["elaston"].attrs["format_version"]) != 2:
+            fail("/elaston format_version %r, expected 2" % f["elaston"].attrs["format_version"])
     print("read_network_h5py: ok (%d spheres, %d contacts, %d with walls)" % (n, m, walls))
 
 

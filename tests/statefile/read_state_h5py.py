@@ -51,6 +51,14 @@ def main():
             fail("run sample_seed is not uint64")
         if not isinstance(f.attrs["program_version"], str):
             fail("program_version is not a str")
+        # Every non-empty dataset carries HDF5's Fletcher32 checksum (h5py verifies it on reading).
+        unchecked = []
+        f.visititems(lambda name, obj: unchecked.append(name) if isinstance(obj, h5py.Dataset)
+                     and obj.size > 0 and not obj.fletcher32 else None)
+        if unchecked:
+            fail("datasets without Fletcher32: %s" % ", ".join(unchecked))
+        if f.attrs["text_checksum"].dtype != np.uint64:
+            fail("text_checksum is not uint64")
     print("read_state_h5py: ok (%d spheres)" % n)
 
 

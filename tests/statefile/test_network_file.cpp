@@ -16,6 +16,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "elaston/text/numbers.h"
+#include "hdf5_test_support.h"
 #include "state_file_test_support.h"
 
 namespace elaston {
@@ -103,6 +105,41 @@ TEST(NetworkFile, VtkReadsTheSpheresAndTheContactNetwork) {
   }
 }
 
+// Proves: every non-empty dataset of the network file is chunked with the Fletcher32 checksum, and VTK's
+// reader, given a file with a byte flipped in the energies, fails instead of showing a different energy.
+TEST(NetworkFile, DatasetsCarryChecksumsThatVtkVerifies) {
+  test::ScratchDir dir;
+  const Squeezed s = squeezed(0.0);
+  const std::string path = dir.path("network.vtkhdf"), bad = dir.path("flipped.vtkhdf");
+  writeNetworkFile(path, *s.snap, NetworkFileMeta{"p00_s00", 1.0, s.kn});
+  int checked = 0;
+  test::StoredDataset energy;
+  for (const test::StoredDataset& d : test::storedDatasets(path)) {
+    if (d.elements == 0) continue;
+    EXPECT_EQ(d.layout, H5D_CHUNKED) << d.path;
+    EXPECT_TRUE(d.fletcher32) << d.path;
+    if (d.path == "/VTKHDF/CellData/energy") energy = d;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 16) << "Points, Types, Offsets, Connectivity, three counts, 3 point and 6 cell arrays";
+  ASSERT_EQ(energy.chunks.size(), 1u);
+  std::vector<char> bytes = test::fileBytes(path);
+  const std::size_t at = energy.chunks[0].address + 8 * 10 + 7;  // the sign and exponent of energy[10]
+  bytes[at] = static_cast<char>(bytes[at] ^ 0x40);
+  {
+    std::ofstream out(bad, std::ios::binary);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  }
+  vtkNew<vtkHDFReader> reader;
+  reader->SetFileName(bad.c_str());
+  reader->Update();
+  auto* grid = vtkUnstructuredGrid::SafeDownCast(reader->GetOutput());
+  vtkDataArray* e = grid != nullptr ? grid->GetCellData()->GetArray("energy") : nullptr;
+  if (e != nullptr && e->GetNumberOfTuples() > 10) {
+    EXPECT_EQ(e->GetTuple1(10), s.snap->elastons[10].energy) << "VTK read a damaged energy";
+  }
+}
+
 // Proves: a sample with no contact (one sphere far from the walls) gives a valid file with its point and
 // no cells; a write into a missing folder fails naming the path and the cause, and one over an existing
 // file that fails (the path is a folder's temporary name) leaves that file as it was.
@@ -154,9 +191,8 @@ TEST(NetworkFileH5py, DocumentedExampleReadsTheNetwork) {
   std::size_t walls = 0;
   double sum = 0;
   for (const Elaston& e : s.snap->elastons) walls += e.b < 0 ? 1 : 0, sum += e.energy;
-  char args[256];
-  std::snprintf(args, sizeof args, " %zu %zu %zu %.17g", s.snap->positions.size(), s.snap->elastons.size(),
-                walls, sum);
+  const std::string args =
+      text::format(" %zu %zu %zu %.17g", s.snap->positions.size(), s.snap->elastons.size(), walls, sum);
   const std::string log = dir.path("h5py.log");
   const std::string cmd = py + " '" ELASTON_NETWORK_H5PY_SCRIPT "' '" + path + "' '" ELASTON_NETWORK_DOC "'" +
                           args + " > '" + log + "' 2>&1";

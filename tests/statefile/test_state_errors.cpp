@@ -1,7 +1,15 @@
 // Bad files are refused with a PipelineError that names the path and the problem; a write that fails
 // throws, removes its temporary file and leaves the file that was there as it was.
 #include <H5Cpp.h>
+#include <sched.h>
+#include <signal.h>
+#include <sys/mount.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
 
 #include <functional>
 #include <initializer_list>
@@ -131,9 +139,11 @@ TEST_F(BadFiles, ForeignHdf5Files) {
 // Proves: a newer format_version is refused, naming both versions.
 TEST_F(BadFiles, NewerFormatVersion) {
   edit([](H5::H5File& f) {
-    setAttr<std::int32_t>(f, "format_version", H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT32, 2);
+    setAttr<std::int32_t>(f, "format_version", H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT32,
+                          pipeline::kStateFormatVersion + 1);
   });
-  expectRefused({"format_version 2 is newer", "(1)"});
+  expectRefused({"format_version " + std::to_string(pipeline::kStateFormatVersion + 1) + " is newer",
+                 "(" + std::to_string(pipeline::kStateFormatVersion) + ")"});
 }
 
 // Proves: a missing dataset, group or attribute is refused, naming it.
@@ -243,24 +253,6 @@ TEST_F(BadFiles, ErrorPrintingIsRestored) {
 // ---------------------------------------------------------------------------------------------------
 // Writing.
 
-/// Runs the next writes as the unprivileged user "nobody" when the test runs as root (root ignores
-/// directory permissions), restoring the effective user at the end.
-class AsUnprivileged {
- public:
-  AsUnprivileged() {
-    if (::geteuid() == 0) active_ = ::seteuid(65534) == 0;
-  }
-  ~AsUnprivileged() {
-    if (active_ && ::seteuid(0) != 0) std::abort();
-  }
-  AsUnprivileged(const AsUnprivileged&) = delete;
-  AsUnprivileged& operator=(const AsUnprivileged&) = delete;
-  bool restricted() const { return active_ || ::geteuid() != 0; }
-
- private:
-  bool active_ = false;
-};
-
 /// writeStateFile must throw PipelineError naming `path`.
 void expectWriteFails(const std::string& path, const State& s) {
   try {
@@ -271,18 +263,138 @@ void expectWriteFails(const std::string& path, const State& s) {
   }
 }
 
-// Proves: writing into a directory that cannot be written throws, names the path, and leaves the old
-// file there as it was (same bytes, still loadable) with no temporary file.
+/// What a write attempted in a child process gave.
+struct ChildWrite {
+  enum Kind { Failed, Succeeded, Unavailable, Broken } kind = Broken;
+  std::string text;  ///< the PipelineError's message, or why the set-up was unavailable
+};
+
+/// In a child process (so that what `setUp` changes, a user or a mount, stays there): runs `setUp`
+/// (which returns an empty string, or why it cannot be done here), then writes `s` to `path`.
+ChildWrite writeInChild(const std::function<std::string()>& setUp, const std::string& path, const State& s) {
+  int fds[2];
+  if (::pipe(fds) != 0) return {ChildWrite::Broken, "pipe failed"};
+  std::fflush(stdout);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(fds[0]);
+    char code = 'B';
+    std::string text;
+    try {
+      text = setUp();
+      if (!text.empty()) {
+        code = 'U';
+      } else {
+        writeStateFile(path, s, {});
+        code = 'S';
+      }
+    } catch (const PipelineError& e) {
+      code = 'F';
+      text = e.what();
+    } catch (const std::exception& e) {
+      text = e.what();
+    }
+    const std::string out = code + text;
+    if (::write(fds[1], out.data(), out.size()) < 0) ::_exit(3);
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string out;
+  char buf[4096];
+  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) out.append(buf, static_cast<std::size_t>(n));
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || out.empty())
+    return {ChildWrite::Broken, "child died"};
+  const std::string text = out.substr(1);
+  switch (out[0]) {
+    case 'F':
+      return {ChildWrite::Failed, text};
+    case 'S':
+      return {ChildWrite::Succeeded, text};
+    case 'U':
+      return {ChildWrite::Unavailable, text};
+    default:
+      return {ChildWrite::Broken, text};
+  }
+}
+
+std::string errnoText(const char* what) {
+  return std::string(what) + ": " + std::strerror(errno);
+}
+
+/// Makes `dir` read-only for this process: a read-only bind mount of it in a mount namespace of the
+/// process's own (as root, or in a new user namespace otherwise), so root is refused too (EROFS).
+std::string readOnlyBindMount(const std::string& dir) {
+  if (::unshare(CLONE_NEWNS) != 0 && ::unshare(CLONE_NEWUSER | CLONE_NEWNS) != 0)
+    return errnoText("unshare (a mount namespace)");
+  if (::mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0) return errnoText("mount private");
+  if (::mount(dir.c_str(), dir.c_str(), nullptr, MS_BIND, nullptr) != 0) return errnoText("bind mount");
+  if (::mount(nullptr, dir.c_str(), nullptr, MS_REMOUNT | MS_BIND | MS_RDONLY, nullptr) != 0)
+    return errnoText("remount read-only");
+  return {};
+}
+
+/// Makes `dir` (mode 0555) unwritable by permissions: as root by becoming the user "nobody" (root
+/// ignores directory permissions), otherwise as it is.
+std::string withoutWritePermission(const std::string& dir) {
+  std::filesystem::permissions(dir, std::filesystem::perms(0555));
+  if (::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) return errnoText("setuid(nobody)");
+  return {};
+}
+
+// Proves: writing into a folder that cannot be written throws, names the path, and leaves the old file
+// there as it was (same bytes, still loadable) with no temporary file. The folder is made unwritable in
+// a child process in each of two ways, each run where this system allows it (and at least one must):
+// by its permissions (as the user "nobody" when the test runs as root, as CI does), and by a read-only
+// bind mount in a mount namespace of the child's own (which refuses root too).
 TEST_F(BadFiles, UnwritableDirectoryKeepsTheOldFile) {
   const std::vector<char> before = test::fileBytes(path_);
   Simulation sim(test::cube(5, 0.8, 9), test::squeezeConfig(0.0), 9);
-  std::filesystem::permissions(dir_.dir(), std::filesystem::perms(0555));
-  {
-    AsUnprivileged user;
-    if (!user.restricted()) GTEST_SKIP() << "running as root and cannot drop privileges";
-    expectWriteFails(path_, sim.state());
+  const std::string folder = dir_.dir().string();
+  const std::pair<const char*, std::function<std::string()>> ways[] = {
+      {"permissions", [&] { return withoutWritePermission(folder); }},
+      {"read-only bind mount", [&] { return readOnlyBindMount(folder); }},
+  };
+  std::string ran, unavailable;
+  for (const auto& [name, setUp] : ways) {
+    SCOPED_TRACE(name);
+    const ChildWrite w = writeInChild(setUp, path_, sim.state());
+    std::filesystem::permissions(dir_.dir(), std::filesystem::perms(0755));
+    if (w.kind == ChildWrite::Unavailable) {
+      unavailable += std::string(name) + " (" + w.text + ") ";
+      continue;
+    }
+    ran += std::string(name) + " ";
+    EXPECT_EQ(w.kind, ChildWrite::Failed) << "the write did not fail: " << w.text;
+    EXPECT_NE(w.text.find(path_), std::string::npos) << w.text;
+    EXPECT_EQ(test::fileBytes(path_), before) << "the old file was changed";
+    EXPECT_FALSE(std::filesystem::exists(path_ + ".tmp"));
   }
-  std::filesystem::permissions(dir_.dir(), std::filesystem::perms(0755));
+  ASSERT_FALSE(ran.empty()) << "no way to make a folder unwritable worked here: " << unavailable;
+  std::printf("unwritable folder provoked by: %s; not available: %s\n", ran.c_str(),
+              unavailable.empty() ? "none" : unavailable.c_str());
+  test::expectSameState(state_, readStateFile(path_).state);
+}
+
+// Proves: a write that fails half way (the file-size limit, RLIMIT_FSIZE, stops it as a full disk
+// would, and applies to root too) throws naming the path, removes its temporary file and leaves the old
+// file as it was.
+TEST_F(BadFiles, WriteFailingHalfWayKeepsTheOldFile) {
+  const std::vector<char> before = test::fileBytes(path_);
+  ASSERT_GT(before.size(), 16384u);
+  State other = state_;
+  for (Vec3& v : other.v) v = v * 2.0;  // different bytes from the file there
+  const ChildWrite w = writeInChild(
+      [] {
+        ::signal(SIGXFSZ, SIG_IGN);  // the write then fails with EFBIG instead of killing the process
+        const rlimit limit{16384, 16384};
+        return ::setrlimit(RLIMIT_FSIZE, &limit) == 0 ? std::string() : errnoText("setrlimit");
+      },
+      path_, other);
+  ASSERT_EQ(w.kind, ChildWrite::Failed) << w.text;
+  EXPECT_NE(w.text.find(path_), std::string::npos) << w.text;
   EXPECT_EQ(test::fileBytes(path_), before) << "the old file was changed";
   EXPECT_FALSE(std::filesystem::exists(path_ + ".tmp"));
   test::expectSameState(state_, readStateFile(path_).state);

@@ -10,6 +10,7 @@
 #include <limits>
 #include <utility>
 
+#include "elaston/text/numbers.h"
 #include "state_file_test_support.h"
 
 namespace elaston {
@@ -284,11 +285,10 @@ TEST(StateFileH5py, DocumentedExampleReadsPositionsAndRadii) {
 
   const auto snap = sim.snapshot();  // positions and radii in sample-id order
   const std::size_t last = snap->positions.size() - 1;
-  char args[512];
-  std::snprintf(args, sizeof args, " %zu %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g",
-                snap->positions.size(), snap->positions[0].x, snap->positions[0].y, snap->positions[0].z,
-                snap->radii[0], snap->positions[last].x, snap->positions[last].y, snap->positions[last].z,
-                snap->radii[last]);
+  const std::string args = text::format(" %zu %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g",
+                                        snap->positions.size(), snap->positions[0].x, snap->positions[0].y,
+                                        snap->positions[0].z, snap->radii[0], snap->positions[last].x,
+                                        snap->positions[last].y, snap->positions[last].z, snap->radii[last]);
   const std::string log = dir.path("h5py.log");
   const std::string cmd = py + " '" ELASTON_H5PY_SCRIPT "' '" + path + "' '" ELASTON_STATE_DOC "'" + args +
                           " > '" + log + "' 2>&1";
