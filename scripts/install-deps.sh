@@ -10,6 +10,7 @@ PKGS=(
   qt6-base-dev qt6-charts-dev qt6-svg-dev libqt6opengl6-dev libgl1-mesa-dev
   libvtk9-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  clang libclang-rt-14-dev  # libFuzzer (tests/fuzz, preset fuzz): Debian 12's clang 14 and its runtime
   xvfb xauth libgl1-mesa-dri mesa-utils
   python3 python3-numpy python3-h5py
   lammps

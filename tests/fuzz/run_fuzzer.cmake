@@ -1,6 +1,6 @@
 # One bounded libFuzzer run (a CTest entry, tests/fuzz/CMakeLists.txt): FUZZER from the committed seeds
 # SEEDS (read only: new inputs go to WORK/corpus, emptied first so that every run starts alike) for SECONDS
-# seconds with seed 1. Fails on any crash, sanitizer report, leak, out-of-memory or an input running longer
+# seconds with seed 1 (MUTATE off: every input of SEEDS once, no mutation). Fails on any crash, sanitizer report, leak, out-of-memory or an input running longer
 # than 10 s (a hang); the input is then in WORK/artifacts/. The full log is WORK/fuzz.log.
 file(REMOVE_RECURSE ${WORK}/corpus ${WORK}/artifacts)
 file(MAKE_DIRECTORY ${WORK}/corpus ${WORK}/artifacts)
@@ -8,13 +8,22 @@ file(MAKE_DIRECTORY ${WORK}/corpus ${WORK}/artifacts)
 if(IS_DIRECTORY /dev/shm AND NOT DEFINED ENV{TMPDIR})
   set(ENV{TMPDIR} /dev/shm)
 endif()
+set(budget -max_total_time=${SECONDS})
+if(NOT MUTATE)
+  set(budget -runs=0)  # the corpus only, each input once
+endif()
 execute_process(
-  COMMAND ${FUZZER} -seed=1 -max_total_time=${SECONDS} -timeout=10 -rss_limit_mb=2048 -max_len=${MAX_LEN}
+  COMMAND ${FUZZER} -seed=1 ${budget} -timeout=10 -rss_limit_mb=2048 -max_len=${MAX_LEN}
           -print_final_stats=1 -artifact_prefix=${WORK}/artifacts/ ${WORK}/corpus ${SEEDS}
   RESULT_VARIABLE rc
-  OUTPUT_FILE ${WORK}/fuzz.log
-  ERROR_FILE ${WORK}/fuzz.log)
-file(STRINGS ${WORK}/fuzz.log lines)
+  OUTPUT_VARIABLE log
+  ERROR_VARIABLE log)
+file(WRITE ${WORK}/fuzz.log "${log}")
+# As a list of lines (a CMake list: no ';', and no '[' that would hide the separators up to its ']').
+string(REPLACE ";" "," log "${log}")
+string(REPLACE "[" "(" log "${log}")
+string(REPLACE "]" ")" log "${log}")
+string(REPLACE "\n" ";" lines "${log}")
 # The run's figures (libFuzzer's final statistics) and, on failure, the report.
 foreach(line IN LISTS lines)
   if(line MATCHES "^(Done |stat::|INFO: seed corpus|==[0-9]+==|SUMMARY|.*runtime error|artifact_prefix|Test unit written|fuzz property)")
