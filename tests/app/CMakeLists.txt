@@ -6,6 +6,8 @@ function(elaston_app_test name)
   target_link_libraries(${name} PRIVATE elaston_pipeline elaston_cli Qt6::Gui elaston_warnings GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE ELASTON_BIN="$<TARGET_FILE:elaston>")
+  # 0 in the ELASTON_GUI=OFF build: the program has no window and no 3D image.
+  target_compile_definitions(${name} PRIVATE ELASTON_GUI_BUILD=$<BOOL:${ELASTON_GUI}>)
   add_dependencies(${name} elaston)
   gtest_discover_tests(${name} PROPERTIES LABELS "app" DISCOVERY_TIMEOUT 60 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()

@@ -99,7 +99,10 @@ TEST(Cli, QuickPresetWritesEveryOutput) {
   }
   // The 3D force network: drawn when a display (or Xvfb, as scripts/test.sh gives) is there.
   const char* display = std::getenv("DISPLAY");
-  if (display && *display) {
+  if (!ELASTON_GUI_BUILD) {
+    EXPECT_NE(r.output.find("no 3D image (this build has no"), std::string::npos) << r.output;
+    EXPECT_FALSE(fileExists(d / "figures/force_network.png"));
+  } else if (display && *display) {
     QImage net(QString::fromStdString(d / "figures/force_network.png"));
     ASSERT_FALSE(net.isNull()) << r.output;
     EXPECT_GT(distinctColours(net), 50u);
@@ -402,6 +405,10 @@ TEST(Cli, CorruptOrForeignStateFileIsRefused) {
   // display named here does not exist: the check comes first).
   r = run("gui " + (d / "missing.h5"), false, "DISPLAY=:4242 ");
   EXPECT_EQ(r.status, 1) << r.output;
+  if (!ELASTON_GUI_BUILD) {  // the ELASTON_GUI=OFF build has no window to check the path for
+    EXPECT_NE(r.output.find("this build has no window"), std::string::npos) << r.output;
+    return;
+  }
   EXPECT_NE(r.output.find("no state file '" + (d / "missing.h5") + "' (no such file)"), std::string::npos)
       << r.output;
   r = run("gui " + d.path, false, "DISPLAY=:4242 ");

@@ -84,7 +84,7 @@ TEST(Cli, UsageErrorsExit2AndFailuresExit1) {
       {"run " + (d / "missing.json") + " --out " + (d / "o"), "missing.json"},
       {"run --from " + (d / "missing.h5") + " --out " + (d / "o"), "missing.h5"},
       {"analyze " + (d / "missing.csv") + " --kn 1 --out " + (d / "o"), "missing.csv"},
-      {"gui " + (d / "missing.h5"), "no state file"},
+      {"gui " + (d / "missing.h5"), ELASTON_GUI_BUILD ? "no state file" : "this build has no window"},
   };
   for (const auto& c : failure) {
     const Result r = run(c.args, false, "DISPLAY=:4242 ");
