@@ -276,6 +276,10 @@ class Node {
                           (cols ? ", " + std::to_string(cols) + ")" : ",)"));
       }
       requireType<T>(d.getDataType(), "dataset " + sub(name));
+      // A damaged extent can claim more rows than the file stores: refuse it before allocating them.
+      if (const hsize_t stored = d.getStorageSize(); dims[0] > stored / sizeof(T) / (cols ? cols : 1))
+        throw FileProblem("dataset " + sub(name) + " has shape " + shapeText(dims) + " but only " +
+                          std::to_string(stored) + " bytes stored");
       std::vector<T> v(static_cast<std::size_t>(dims[0] * (cols ? cols : 1)));
       if (!v.empty()) {
         requireChecksum(d, name);

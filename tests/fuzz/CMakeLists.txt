@@ -5,8 +5,13 @@ set(ELASTON_FUZZ_SECONDS 50 CACHE STRING "Seconds each fuzz target runs in its C
 
 add_custom_target(elaston_fuzz)
 # name, -max_len (above the largest seed: a mutation may grow an input), mutate (ON: fuzz for
-# ELASTON_FUZZ_SECONDS; OFF: replay the committed corpus only), libraries.
+# ELASTON_FUZZ_SECONDS; OFF: replay the committed corpus only), libraries. corpus/<name>_replay/, when
+# there, is replayed (each input once, not mutated) before the run.
 function(elaston_fuzz_target name max_len mutate)
+  set(replay "")
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}_replay)
+    set(replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}_replay)
+  endif()
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE ${ARGN})
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
@@ -15,6 +20,7 @@ function(elaston_fuzz_target name max_len mutate)
            COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:fuzz_${name}>
                    -DSEEDS=${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name}
                    -DSECONDS=${ELASTON_FUZZ_SECONDS} -DMAX_LEN=${max_len} -DMUTATE=${mutate}
+                   -DREPLAY=${replay}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
   set_tests_properties(fuzz_${name} PROPERTIES
     LABELS fuzz
@@ -25,8 +31,9 @@ endfunction()
 elaston_fuzz_target(experiment_json 4096 ON elaston_pipeline)
 elaston_fuzz_target(set 512 ON elaston_pipeline)
 elaston_fuzz_target(contacts_csv 8192 ON elaston_pipeline)
-# The state file: libhdf5 1.10.8 itself reads out of bounds on some damaged object headers, which the
-# project cannot check before it (known-crashes/state_file/, docs/state_h5.md "Damaged files"); mutation
-# finds that within seconds, so CTest replays the corpus (the real files and the regression inputs of
-# what the project does guard) and longer runs are by hand (docs/fuzzing.md).
-elaston_fuzz_target(state_file 40000 OFF elaston_statefile hdf5::hdf5)
+# The state file: mutated from format_version 2 files only (checksummed object headers: a damaged header
+# is refused before libhdf5 parses its messages). libhdf5 1.10.8 reads out of bounds on some damaged
+# object headers of format_version 1 files (no checksums; known-crashes/state_file/, docs/state_h5.md
+# "Damaged files"), which mutation finds within seconds: those files and the regression inputs made from
+# them are in corpus/state_file_replay/, replayed only.
+elaston_fuzz_target(state_file 40000 ON elaston_statefile hdf5::hdf5)

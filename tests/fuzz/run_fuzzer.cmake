@@ -1,12 +1,28 @@
 # One bounded libFuzzer run (a CTest entry, tests/fuzz/CMakeLists.txt): FUZZER from the committed seeds
 # SEEDS (read only: new inputs go to WORK/corpus, emptied first so that every run starts alike) for SECONDS
-# seconds with seed 1 (MUTATE off: every input of SEEDS once, no mutation). Fails on any crash, sanitizer report, leak, out-of-memory or an input running longer
-# than 10 s (a hang); the input is then in WORK/artifacts/. The full log is WORK/fuzz.log.
-file(REMOVE_RECURSE ${WORK}/corpus ${WORK}/artifacts)
-file(MAKE_DIRECTORY ${WORK}/corpus ${WORK}/artifacts)
+# seconds with seed 1 (MUTATE off: every input of SEEDS once, no mutation). REPLAY (optional): a folder whose
+# inputs are run once each, before and apart from the mutation (inputs that must keep passing but are not
+# mutated). Fails on any crash, sanitizer report, leak, out-of-memory or an input running longer than 10 s
+# (a hang); the input is then in WORK/artifacts/. The full log is WORK/fuzz.log (the replay's WORK/replay.log).
+file(REMOVE_RECURSE ${WORK}/corpus ${WORK}/replay ${WORK}/artifacts)
+file(MAKE_DIRECTORY ${WORK}/corpus ${WORK}/replay ${WORK}/artifacts)
 # The scratch files of the targets (fuzz_support.h) go to a RAM disk when there is one: analyze fsyncs.
 if(IS_DIRECTORY /dev/shm AND NOT DEFINED ENV{TMPDIR})
   set(ENV{TMPDIR} /dev/shm)
+endif()
+if(REPLAY)
+  execute_process(
+    COMMAND ${FUZZER} -runs=0 -timeout=10 -rss_limit_mb=2048 -max_len=${MAX_LEN}
+            -artifact_prefix=${WORK}/artifacts/ ${WORK}/replay ${REPLAY}
+    RESULT_VARIABLE rc
+    OUTPUT_VARIABLE log
+    ERROR_VARIABLE log)
+  file(WRITE ${WORK}/replay.log "${log}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${FUZZER} failed on an input of ${REPLAY} (exit ${rc}); see ${WORK}/replay.log\n${log}")
+  endif()
+  string(REGEX MATCH "INFO: seed corpus: files: [0-9]+" files "${log}")
+  message("replayed ${REPLAY}: ${files}")
 endif()
 set(budget -max_total_time=${SECONDS})
 if(NOT MUTATE)
