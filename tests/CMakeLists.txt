@@ -1,9 +1,14 @@
 # Every test is registered with CTest and carries labels: engine, stats, app, gui, render, slow.
-add_subdirectory(text)
-if(NOT ELASTON_STATS_ONLY)
-  add_subdirectory(engine)
+# The number formatting's, the engine's and the statistics' tests link no Qt: they are the same programs in
+# every configuration. OFF leaves them out (preset headless: the release build has run them already).
+option(ELASTON_TEST_LOWER_LAYERS "Build the tests of engine/text, the engine and stats" ON)
+if(ELASTON_TEST_LOWER_LAYERS)
+  add_subdirectory(text)
+  if(NOT ELASTON_STATS_ONLY)
+    add_subdirectory(engine)
+  endif()
+  add_subdirectory(stats)
 endif()
-add_subdirectory(stats)
 if(NOT ELASTON_STATS_ONLY)
   add_subdirectory(layering)
   # resources: the presets read from resources/presets; install: `cmake --install` into a temporary
