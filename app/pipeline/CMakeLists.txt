@@ -11,5 +11,3 @@ target_link_libraries(elaston_pipeline PUBLIC elaston_engine elaston_stats elast
 target_compile_definitions(elaston_pipeline PRIVATE ELASTON_VERSION="${PROJECT_VERSION}")
 # Contact files from other codes (elaston analyze), read and checked row by row.
 target_sources(elaston_pipeline PRIVATE contacts.cpp)
-# Contact files from other codes (elaston analyze), read and checked row by row.
-target_sources(elaston_pipeline PRIVATE contacts.cpp)

@@ -17,6 +17,7 @@
 
 #include "elaston/types.h"
 #include "statefile/state_file.h"
+#include "elaston/text/numbers.h"
 
 // Q_INIT_RESOURCE names the function rcc generates for resources/presets.qrc; it must be called from the
 // global namespace. Calling it also keeps the linker from dropping the resources from this static library.
@@ -360,7 +361,7 @@ void setChecked(Experiment& e, const Field& f, const QJsonValue& v, const std::s
       if (!v.isDouble()) throw wrongType();
       const double x = v.toDouble();
       if (x != std::floor(x) || std::fabs(x) > 9007199254740992.0)
-        throw PipelineError(where + "key '" + f.key + "' = " + std::to_string(x) +
+        throw PipelineError(where + "key '" + f.key + "' = " + text::shortest(x) +
                             ": expected an integer, accepted " + f.range);
       if (x < 0)
         throw PipelineError(where + "key '" + f.key + "' = " + std::to_string(static_cast<long long>(x)) +
@@ -417,18 +418,11 @@ void walk(Experiment& e, const QJsonObject& obj, const std::string& prefix, cons
 }
 
 std::string numberText(double x) {
-  std::ostringstream s;
-  s.precision(17);
-  s << x;
-  return s.str();
+  return text::format("%.17g", x);
 }
 
 std::string valueText(const QJsonValue& v) {
-  if (v.isDouble()) {
-    std::ostringstream s;
-    s << v.toDouble();
-    return s.str();
-  }
+  if (v.isDouble()) return text::format("%g", v.toDouble());
   if (v.isBool()) return v.toBool() ? "true" : "false";
   if (v.isString()) return "\"" + v.toString().toStdString() + "\"";
   return QJsonDocument(v.toArray()).toJson(QJsonDocument::Compact).toStdString();
