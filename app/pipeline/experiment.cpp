@@ -12,6 +12,7 @@
 #include <cctype>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -90,7 +91,15 @@ std::string jsonTypeName(const QJsonValue& v) {
   Field {                                                                                                    \
     KEY, Kind::Integer, RANGE, DOC,                                                                          \
         [](const Experiment& e) { return QJsonValue(static_cast<double>(e.MEMBER)); },                       \
-        [](Experiment& e, const QJsonValue& v) { e.MEMBER = static_cast<decltype(e.MEMBER)>(v.toDouble()); } \
+        [](Experiment& e, const QJsonValue& v) {                                                             \
+          using T = decltype(e.MEMBER);                                                                      \
+          const double x = v.toDouble(); /* an integer within 2^53 (setChecked); the member may be narrower */ \
+          if (x > static_cast<double>(std::numeric_limits<T>::max()) ||                                      \
+              x < static_cast<double>(std::numeric_limits<T>::lowest()))                                     \
+            throw PipelineError(text::format("key '%s' = %s is out of range: accepted %s", KEY,              \
+                                             text::shortest(x), RANGE));                                     \
+          e.MEMBER = static_cast<T>(x);                                                                      \
+        }                                                                                                    \
   }
 #define EL_BOOL(KEY, MEMBER, DOC)                                                                       \
   Field {                                                                                               \
