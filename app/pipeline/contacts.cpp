@@ -95,6 +95,15 @@ Contacts readContacts(const std::string& text, const std::string& origin, const 
     double force = F;
     if (cf < 0 && co >= 0 && haveKn) force = kn * d;
     const double energy = ce >= 0 ? E : force * force / (2.0 * kn);
+    // A finite cell may still give a derived force or energy beyond a double (F = 1e200: F^2 overflows).
+    if (!std::isfinite(energy) || (cf < 0 && co >= 0 && !std::isfinite(force))) {
+      const int col = cf >= 0 ? cf : co;
+      throw PipelineError(where(origin, t, r, col) + " = '" + row[static_cast<std::size_t>(col)] +
+                          "' gives " +
+                          (std::isfinite(force) ? "an energy E = F^2 / (2 Kn)" : "a force F = Kn overlap") +
+                          " beyond the range of a double (Kn = " + text::shortest(kn) +
+                          "); accepted values whose derived energy is finite (below about 1e308)");
+    }
     c.energies.push_back(energy);
     if (std::isfinite(force)) c.forces.push_back(force);
   }

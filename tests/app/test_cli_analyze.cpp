@@ -138,6 +138,23 @@ TEST(Cli, AnalyzeRefusesDamagedContactsNamingLineAndColumn) {
     EXPECT_NE(r.output.find("bad.csv: " + c.expect), std::string::npos) << c.row << "\n" << r.output;
   }
   EXPECT_FALSE(fs::exists(d / "no")) << "a refused file writes nothing";
+  // Finite cells whose derived force or energy overflows a double are refused too, naming the cell.
+  writeFileAtomic(d / "huge-force.csv", "id1,id2,force\n1,2,0.5\n3,4,1e200\n");
+  r = run("analyze " + (d / "huge-force.csv") + " --kn 100 --bootstrap 0 --out " + (d / "no"));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(
+      r.output.find("huge-force.csv: line 3, column 3 (force) = '1e200' gives an energy E = F^2 / (2 Kn) "
+                    "beyond the range of a double (Kn = 100)"),
+      std::string::npos)
+      << r.output;
+  writeFileAtomic(d / "huge-overlap.csv", "id1,id2,overlap\n1,2,1e307\n3,4,0.001\n");
+  r = run("analyze " + (d / "huge-overlap.csv") + " --kn 100 --bootstrap 0 --out " + (d / "no"));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(
+      r.output.find("line 2, column 3 (overlap) = '1e307' gives a force F = Kn overlap beyond the range"),
+      std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(d / "no")) << "a refused file writes nothing";
   writeFileAtomic(d / "close.csv", good + "1,2,0.001,0.1,5.004e-5\n");
   r = run("analyze " + (d / "close.csv") + " --kn 100 --bootstrap 0 --out " + (d / "close"));
   EXPECT_EQ(r.status, 0) << r.output;

@@ -1,6 +1,6 @@
 # One bounded libFuzzer run (a CTest entry, tests/fuzz/CMakeLists.txt): FUZZER from the committed seeds
-# SEEDS (read only: new inputs go to WORK/corpus, emptied first so that every run starts alike) for SECONDS
-# seconds with seed 1 (MUTATE off: every input of SEEDS once, no mutation). REPLAY (optional): a folder whose
+# SEEDS (read only: new inputs go to WORK/corpus, emptied first so that every run starts alike): RUNS
+# inputs with seed 1, at most SECONDS seconds (RUNS 0: every input of SEEDS once, no mutation). REPLAY (optional): a folder whose
 # inputs are run once each, before and apart from the mutation (inputs that must keep passing but are not
 # mutated). Fails on any crash, sanitizer report, leak, out-of-memory or an input running longer than 10 s
 # (a hang); the input is then in WORK/artifacts/. The full log is WORK/fuzz.log (the replay's WORK/replay.log).
@@ -24,8 +24,8 @@ if(REPLAY)
   string(REGEX MATCH "INFO: seed corpus: files: [0-9]+" files "${log}")
   message("replayed ${REPLAY}: ${files}")
 endif()
-set(budget -max_total_time=${SECONDS})
-if(NOT MUTATE)
+set(budget -runs=${RUNS} -max_total_time=${SECONDS})
+if(RUNS EQUAL 0)
   set(budget -runs=0)  # the corpus only, each input once
 endif()
 execute_process(
