@@ -43,8 +43,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(GSL 2.7 REQUIRED)
 find_package(Threads REQUIRED)
 
-# Layering (DEVELOPERS.md): engine <- stats <- app <- widgets. Each target links only what lies below it;
-# tests/layering checks the include lines and the link interfaces.
+# The layers, bottom to top: engine/ (with engine/text), stats/, pipeline/, widgets/, app/ (the programs).
+# Each target links only what lies below it; tests/layering checks every target's links and every source
+# file's include lines (docs/architecture.md).
 # ELASTON_STATS_ONLY builds stats/ alone (lets the statistics be developed while the engine is in flux).
 option(ELASTON_STATS_ONLY "Build only the stats library, its tests and benchmarks" OFF)
 add_subdirectory(engine/text)
@@ -62,12 +63,10 @@ if(NOT ELASTON_STATS_ONLY)
   find_package(Qt6 6.4 REQUIRED COMPONENTS ${elaston_qt_components})
   find_package(HDF5 REQUIRED COMPONENTS C CXX)
   set(CMAKE_AUTOMOC ON)
-  add_subdirectory(app)
+  add_subdirectory(pipeline)
   if(NOT ELASTON_FUZZ)
     add_subdirectory(widgets)
-  endif()
-  if(NOT ELASTON_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/program/CMakeLists.txt)
-    add_subdirectory(app/program)
+    add_subdirectory(app)
   endif()
   # The icon, the desktop entry, the presets' experiment files and the .qrc files that compile them in;
   # `cmake --install` puts the program, these and the documentation in the GNUInstallDirs places.

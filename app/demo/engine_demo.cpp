@@ -6,7 +6,7 @@
 
 #include "elaston/simulation.h"
 #include "elaston/text/numbers.h"
-#include "parallel/thread_pool.h"
+#include "pipeline/parallel/thread_pool.h"
 
 // A number, or exit 2 with a message naming the option and the value.
 static double number(const char* option, const char* text) {

@@ -11,7 +11,7 @@
 
 #include "pipeline/experiment.h"
 #include "program/cli.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 namespace elaston::cli {
 

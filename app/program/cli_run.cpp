@@ -8,7 +8,7 @@
 #include <ostream>
 
 #include "elaston/stats/format.h"
-#include "parallel/thread_pool.h"
+#include "pipeline/parallel/thread_pool.h"
 #include "pipeline/analysis.h"
 #include "pipeline/experiment.h"
 #include "pipeline/files.h"
@@ -16,7 +16,7 @@
 #include "pipeline/report.h"
 #include "pipeline/sweep.h"
 #include "program/cli_common.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 #ifndef ELASTON_VERSION
 #define ELASTON_VERSION "unknown"

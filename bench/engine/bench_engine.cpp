@@ -20,7 +20,7 @@
 
 #include "elaston/simulation.h"
 #include "letter_scene.h"
-#include "parallel/thread_pool.h"
+#include "pipeline/parallel/thread_pool.h"
 
 using namespace elaston;
 using elaston::bench::FinalState, elaston::bench::finalState, elaston::bench::letterSample;

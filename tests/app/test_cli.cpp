@@ -16,7 +16,7 @@
 #include <thread>
 
 #include "app_test_support.h"
-#include "parallel/thread_pool.h"
+#include "pipeline/parallel/thread_pool.h"
 #include "pipeline/files.h"
 #include "program/cli.h"
 

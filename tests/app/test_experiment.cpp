@@ -3,7 +3,7 @@
 
 #include "pipeline/experiment.h"
 #include "pipeline/sweep.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 using namespace elaston;
 using namespace elaston::pipeline;

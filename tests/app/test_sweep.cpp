@@ -14,12 +14,12 @@
 #include <utility>
 
 #include "app_test_support.h"
-#include "parallel/thread_pool.h"
+#include "pipeline/parallel/thread_pool.h"
 #include "pipeline/analysis.h"
 #include "pipeline/files.h"
 #include "pipeline/outputs.h"
 #include "pipeline/sweep.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 using namespace elaston;
 using namespace elaston::pipeline;

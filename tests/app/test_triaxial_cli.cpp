@@ -21,7 +21,7 @@
 #include "elaston/text/numbers.h"
 #include "pipeline/experiment.h"
 #include "pipeline/files.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 using namespace elaston;
 using namespace elaston::pipeline;

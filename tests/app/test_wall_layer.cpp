@@ -14,7 +14,7 @@
 #include "pipeline/outputs.h"
 #include "pipeline/sample_run.h"
 #include "pipeline/sweep.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 using namespace elaston;
 using namespace elaston::pipeline;

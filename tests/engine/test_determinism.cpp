@@ -5,7 +5,7 @@
 #include "elaston/executor.h"
 #include "elaston/simulation.h"
 #include "engine_test_support.h"
-#include "parallel/thread_pool.h"
+#include "pipeline/parallel/thread_pool.h"
 
 namespace elaston {
 namespace {

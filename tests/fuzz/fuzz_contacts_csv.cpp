@@ -12,7 +12,7 @@
 #include "fuzz_support.h"
 #include "pipeline/analysis.h"
 #include "pipeline/contacts.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 using namespace elaston::pipeline;
 

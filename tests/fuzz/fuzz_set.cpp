@@ -8,7 +8,7 @@
 
 #include "fuzz_support.h"
 #include "pipeline/experiment.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 using namespace elaston::pipeline;
 

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "fuzz_support.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 using namespace elaston::pipeline;
 

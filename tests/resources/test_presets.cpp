@@ -12,7 +12,7 @@
 #include <string>
 
 #include "pipeline/experiment.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 using namespace elaston;
 using namespace elaston::pipeline;

@@ -18,7 +18,7 @@
 #include "elaston/sample.h"
 #include "elaston/simulation.h"
 #include "elaston/state.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 namespace elaston::test {
 

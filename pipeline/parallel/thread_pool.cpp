@@ -1,4 +1,4 @@
-#include "parallel/thread_pool.h"
+#include "pipeline/parallel/thread_pool.h"
 
 #include <sched.h>
 

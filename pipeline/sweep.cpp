@@ -15,9 +15,9 @@
 #include <sstream>
 #include <thread>
 
-#include "parallel/thread_pool.h"
+#include "pipeline/parallel/thread_pool.h"
 #include "pipeline/files.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 #ifndef ELASTON_VERSION
 #define ELASTON_VERSION "unknown"

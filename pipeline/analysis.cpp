@@ -7,8 +7,8 @@
 #include <thread>
 
 #include "elaston/stats/errors.h"
-#include "parallel/thread_pool.h"
-#include "statefile/state_file.h"
+#include "pipeline/parallel/thread_pool.h"
+#include "pipeline/statefile/state_file.h"
 #include "elaston/text/numbers.h"
 
 namespace elaston::pipeline {

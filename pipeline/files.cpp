@@ -15,7 +15,7 @@
 #include <sstream>
 
 #include "elaston/text/numbers.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 namespace elaston::pipeline {
 namespace fs = std::filesystem;

@@ -8,7 +8,7 @@
 #include "elaston/stats/histogram.h"
 #include "elaston/stats/polylog.h"
 #include "pipeline/files.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 namespace elaston::pipeline {
 namespace {

@@ -6,10 +6,10 @@
 #include <thread>
 
 #include "elaston/stats/model_comparison.h"
-#include "parallel/thread_pool.h"
+#include "pipeline/parallel/thread_pool.h"
 #include "pipeline/files.h"
 #include "pipeline/sample_run.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 namespace elaston::pipeline {
 

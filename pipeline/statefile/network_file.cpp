@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "statefile/hdf5_io.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/hdf5_io.h"
+#include "pipeline/statefile/state_file.h"
 
 #ifndef ELASTON_VERSION
-#error "ELASTON_VERSION must be defined by the build (app/statefile/CMakeLists.txt)"
+#error "ELASTON_VERSION must be defined by the build (pipeline/statefile/CMakeLists.txt)"
 #endif
 
 namespace elaston::pipeline {

@@ -1,6 +1,6 @@
 // HDF5 plumbing of the state and network files (hdf5_io.h): the session, error texts, types, the
 // checked dataset layout, the atomic write and the reader's Node.
-#include "statefile/hdf5_io.h"
+#include "pipeline/statefile/hdf5_io.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 namespace elaston::pipeline::h5 {
 

@@ -1,4 +1,4 @@
-#include "statefile/hdf5_guard.h"
+#include "pipeline/statefile/hdf5_guard.h"
 
 #include <cstdint>
 #include <cstring>

@@ -17,7 +17,7 @@
 #include <sstream>
 
 #include "elaston/types.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 #include "elaston/text/numbers.h"
 
 // Q_INIT_RESOURCE names the function rcc generates for resources/presets.qrc; it must be called from the

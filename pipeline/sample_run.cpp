@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "pipeline/files.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 namespace elaston::pipeline {
 namespace {

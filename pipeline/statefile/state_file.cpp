@@ -6,7 +6,7 @@
 // field list per struct (state_fields.h), so a field cannot be written and forgotten on reading. Every
 // non-empty dataset carries a Fletcher32 checksum and the string attributes a sum of their own
 // (hdf5_io.h), so a damaged file is refused instead of loading different numbers.
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 #include <H5Cpp.h>
 
@@ -19,12 +19,12 @@
 #include <tuple>
 #include <vector>
 
-#include "statefile/hdf5_guard.h"
-#include "statefile/hdf5_io.h"
-#include "statefile/state_fields.h"
+#include "pipeline/statefile/hdf5_guard.h"
+#include "pipeline/statefile/hdf5_io.h"
+#include "pipeline/statefile/state_fields.h"
 
 #ifndef ELASTON_VERSION
-#error "ELASTON_VERSION must be defined by the build (app/statefile/CMakeLists.txt)"
+#error "ELASTON_VERSION must be defined by the build (pipeline/statefile/CMakeLists.txt)"
 #endif
 
 namespace elaston::pipeline {

@@ -1,3 +1,14 @@
+# The headless libraries, above engine/ and stats/ and below widgets/ and the program (app/):
+#   parallel/   elaston_parallel: the thread pool;
+#   statefile/  elaston_statefile: engine state <-> samples/<id>/state.h5 and network.vtkhdf (HDF5);
+#   .           elaston_pipeline: experiments, runs, sweeps, exporters, the report (Qt Core only).
+add_subdirectory(parallel)
+add_subdirectory(statefile)
+
+# Plain-data contracts between the pipeline and the widgets that draw for it (figure_spec.h).
+add_library(elaston_pipeline_spec INTERFACE)
+target_include_directories(elaston_pipeline_spec INTERFACE ${PROJECT_SOURCE_DIR})
+
 # The pipeline: experiments, runs, sweeps, exporters and the report. Qt Core (JSON) only: no widgets, so the
 # same library drives the headless command line and the GUI.
 # The presets are the experiment files of resources/presets/, compiled in (resources/presets.qrc): the
@@ -5,7 +16,7 @@
 qt_add_resources(elaston_preset_resources ${PROJECT_SOURCE_DIR}/resources/presets.qrc)
 add_library(elaston_pipeline STATIC experiment.cpp files.cpp sample_run.cpp sweep.cpp analysis.cpp outputs.cpp
                                     report.cpp speed_study.cpp ${elaston_preset_resources})
-target_include_directories(elaston_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(elaston_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(elaston_pipeline PUBLIC elaston_engine elaston_stats elaston_statefile elaston_pipeline_spec
                                               Qt6::Core Threads::Threads PRIVATE elaston_parallel elaston_warnings)
 target_compile_definitions(elaston_pipeline PRIVATE ELASTON_VERSION="${PROJECT_VERSION}")

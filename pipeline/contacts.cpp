@@ -4,7 +4,7 @@
 
 #include "elaston/text/numbers.h"
 #include "pipeline/files.h"
-#include "statefile/state_file.h"
+#include "pipeline/statefile/state_file.h"
 
 namespace elaston::pipeline {
 
