@@ -7,6 +7,7 @@ add_library(elaston_window STATIC
   session_workers.h
   control_panel.cpp
   sweep_runner.cpp
+  sweep_panel.cpp
   main_window.cpp
   workbench.cpp)
 target_include_directories(elaston_window PUBLIC ${PROJECT_SOURCE_DIR}/widgets)

@@ -42,7 +42,7 @@ namespace elaston::window {
 
 class ControlPanel;
 class SessionController;
-class SweepRunner;
+class SweepPanel;
 
 struct WorkbenchOptions {
   /// An INI file for the settings (tests); empty: the user's settings (organisation "Elaston").
@@ -86,7 +86,7 @@ class MainWindow : public QMainWindow {
   charts::HistogramChart* forceChart() const { return forceChart_; }
   charts::FitTable* energyFitTable() const { return energyTable_; }
   charts::FitTable* forceLawTable() const { return forceTable_; }
-  charts::SweepChart* sweepChart() const { return sweepChart_; }
+  charts::SweepChart* sweepChart() const;
   QTabWidget* tabs() const { return tabs_; }
   QAction* action(Action a) const;
   QLabel* pickLabel() const { return pickLabel_; }
@@ -117,7 +117,7 @@ class MainWindow : public QMainWindow {
   void cancelSweep();
   bool sweepRunning() const;
   /// Notes of the last sweep's outputs (figures not drawn and why).
-  QStringList lastSweepNotes() const { return sweepNotes_; }
+  QStringList lastSweepNotes() const;
 
  signals:
   void frameShown(std::shared_ptr<const elaston::window::LiveFrame> frame);
@@ -151,8 +151,6 @@ class MainWindow : public QMainWindow {
   void onWorkerError(const QString& message);
   void onPicked(const view3d::PickResult& hit);
   void onRebuildRequested();
-  void onSweepProgress(const pipeline::SweepProgress& p);
-  void onSweepFinished();
   void updateActions();
 
   void openDialog();
@@ -162,20 +160,18 @@ class MainWindow : public QMainWindow {
   void exportElastonsDialog();
   void exportNetworkDialog();
   void exportHistogramsDialog();
-  void sweepDialog();
   QString lastDir(const QString& key) const;
   void setLastDir(const QString& key, const QString& path);
 
   WorkbenchOptions options_;
   std::unique_ptr<QSettings> settings_;
   SessionController* controller_ = nullptr;
-  SweepRunner* sweep_ = nullptr;
+  SweepPanel* sweepPanel_ = nullptr;
   SessionSetup setup_;
   std::shared_ptr<const LiveFrame> frame_;
   std::shared_ptr<const LiveFits> fits_;
   std::uint64_t generation_ = 0;
   QString currentPath_, pendingSavePath_;
-  QStringList sweepNotes_;
   bool interactiveSave_ = false;
   bool blowUpShown_ = false;  ///< the panel shows a blow-up's message
 
@@ -183,7 +179,6 @@ class MainWindow : public QMainWindow {
   view3d::ForceNetworkView* view_ = nullptr;
   charts::HistogramChart *energyChart_ = nullptr, *forceChart_ = nullptr;
   charts::FitTable *energyTable_ = nullptr, *forceTable_ = nullptr;
-  charts::SweepChart* sweepChart_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   QScrollArea* fitsScroll_ = nullptr;  ///< the Fits tab (scrolls as a whole on a short screen)
   QSplitter *mainSplitter_ = nullptr, *chartSplitter_ = nullptr;
@@ -208,10 +203,6 @@ class MainWindow : public QMainWindow {
   QTimer* fitsTimer_ = nullptr;
   std::shared_ptr<const LiveFits> fitsPending_;
   QElapsedTimer heavyClock_;
-
-  // Sweep tab
-  QProgressBar* sweepProgress_ = nullptr;
-  QLabel* sweepLabel_ = nullptr;
 
   // Status bar
   QLabel *statusState_ = nullptr, *statusStep_ = nullptr, *statusTime_ = nullptr,
