@@ -29,6 +29,7 @@ elaston_engine_test(test_hard_cases)
 elaston_engine_test(test_validation)
 elaston_engine_test(test_friction)
 elaston_engine_test(test_observables)
+elaston_engine_test(test_contact_law)
 # White-box: the pair kernels against the contact law (need the engine's private header forces.h). Their
 # references are compiled with the engine's floating-point flags (no fused multiply-add), so that a
 # bit-for-bit comparison compares the law and not the compiler's contractions.
@@ -38,4 +39,8 @@ foreach(kernel_test test_pair_kernel test_frictional_kernel)
   target_link_libraries(${kernel_test} PRIVATE elaston_fastmath)
 endforeach()
 elaston_engine_test(test_tangential_law)
+# Golden reference files: the committed packings of golden/ with their forces, stress and energies
+# (ELASTON_REGENERATE_GOLDEN=1 rewrites them there, see test_golden.cpp).
+elaston_engine_test(test_golden)
+target_compile_definitions(test_golden PRIVATE ELASTON_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 elaston_engine_test(test_triaxial)

@@ -90,6 +90,31 @@ TEST(Determinism, TheSkinChangesTheSpeedNotTheTrajectory) {
   }
 }
 
+// Proves: the arithmetic of this build is the arithmetic the values below were taken with. 2,000 steps
+// of a sample collapsing under its walls (FIRE, frictionless and mu = 0.5, one lane and two) end on the
+// committed state hashes. The trajectory multiplies every rounding difference, so a build flag that
+// changes how the engine's floating point is evaluated fails here: -ffast-math (reassociation,
+// reciprocals), fused multiply-add contraction (-ffp-contract=fast with -march=x86-64-v3 or native;
+// elaston_fastmath sets -ffp-contract=off), x87 arithmetic, or another libm's pow/exp/log (the engine
+// calls them for masses and dashpots). So does any change of the engine's results: when one is meant,
+// take the new values from this test's failure message and say why in the commit. The hash reads the
+// doubles' bytes in memory order (little-endian platforms).
+TEST(Determinism, PinnedStateHashOfAShortTrajectory) {
+  const Sample s = test::hcpCube(6, 0.8, 4);
+  struct Pinned {
+    double mu;
+    int lanes;
+    std::uint64_t hash;
+  };
+  const Pinned pinned[] = {{0.0, 1, 15858973132673266574ull},
+                           {0.0, 2, 12510310001173646634ull},
+                           {0.5, 1, 4753705657073424825ull},
+                           {0.5, 2, 10017653490281413620ull}};
+  for (const Pinned& p : pinned)
+    EXPECT_EQ(runHash(s, relaxingConfig(p.lanes, p.mu), nullptr, 2000), p.hash)
+        << "mu = " << p.mu << ", lanes = " << p.lanes << ": the trajectory's arithmetic changed";
+}
+
 struct RestoreCase {
   const char* name;
   Relaxation method;
