@@ -14,8 +14,8 @@ target_include_directories(elaston_pipeline_spec INTERFACE ${PROJECT_SOURCE_DIR}
 # The presets are the experiment files of resources/presets/, compiled in (resources/presets.qrc): the
 # program needs no file beside it.
 qt_add_resources(elaston_preset_resources ${PROJECT_SOURCE_DIR}/resources/presets.qrc)
-add_library(elaston_pipeline STATIC experiment.cpp files.cpp sample_run.cpp sweep.cpp analysis.cpp outputs.cpp
-                                    report.cpp speed_study.cpp ${elaston_preset_resources})
+add_library(elaston_pipeline STATIC experiment.cpp files.cpp sample_run.cpp sample_engine.cpp sweep.cpp study.cpp
+                                    analysis.cpp outputs.cpp report.cpp speed_study.cpp ${elaston_preset_resources})
 target_include_directories(elaston_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(elaston_pipeline PUBLIC elaston_engine elaston_stats elaston_statefile elaston_pipeline_spec
                                               Qt6::Core Threads::Threads PRIVATE elaston_parallel elaston_warnings)

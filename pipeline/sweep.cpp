@@ -15,8 +15,8 @@
 #include <sstream>
 #include <thread>
 
-#include "pipeline/parallel/thread_pool.h"
 #include "pipeline/files.h"
+#include "pipeline/parallel/thread_pool.h"
 #include "pipeline/statefile/state_file.h"
 
 #ifndef ELASTON_VERSION
@@ -25,11 +25,6 @@
 
 namespace elaston::pipeline {
 namespace {
-std::mutex& hdf5Mutex() {
-  static std::mutex m;
-  return m;
-}
-
 QJsonArray toArray(const std::vector<double>& v) {
   QJsonArray a;
   for (double x : v) a.append(x);
@@ -134,32 +129,19 @@ SampleRecord readSampleRecord(const std::string& path) {
   return r;
 }
 
+void writeSample(const Experiment& e, const std::string& dir, const SampleEngine::Run& run,
+                 const SampleRecord& r) {
+  const std::string sdir = dir + "/samples/" + r.task.id;
+  makeDirectories(sdir);
+  run.writeFiles(e, sdir);
+  writeFileAtomic(sdir + "/result.json", sampleRecordJson(r));  // last: marks the sample complete
+}
+
 void writeSample(const Experiment& e, const std::string& dir, const SampleSession& session,
                  const SampleRecord& r) {
   const std::string sdir = dir + "/samples/" + r.task.id;
   makeDirectories(sdir);
-  if (e.outputs.elastons)
-    writeFileAtomic(sdir + "/elastons.csv",
-                    elastonsCsv(*session.simulation().snapshot(), "at the end of the run"));
-  if (e.outputs.network) {
-    NetworkFileMeta meta;
-    meta.sampleId = r.task.id;
-    meta.pressure = r.task.pressure;
-    meta.kn = e.config.material.kn;
-    std::lock_guard<std::mutex> lock(hdf5Mutex());  // the HDF5 library is not thread-safe
-    writeNetworkFile(sdir + "/network.vtkhdf", *session.simulation().snapshot(), meta);
-  }
-  if (e.outputs.state) {
-    StateFileMeta meta;
-    meta.programVersion = ELASTON_VERSION;
-    meta.experimentJson = toJson(e);
-    meta.sampleId = r.task.id;
-    meta.pressure = r.task.pressure;
-    meta.seed = r.task.seed;
-    meta.status = r.status;
-    std::lock_guard<std::mutex> lock(hdf5Mutex());  // the HDF5 library is not thread-safe
-    writeStateFile(sdir + "/state.h5", session.simulation().state(), meta);
-  }
+  writeSessionFiles(e, sdir, session, r);
   writeFileAtomic(sdir + "/result.json", sampleRecordJson(r));  // last: marks the sample complete
 }
 
@@ -260,7 +242,9 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
   const auto start = std::chrono::steady_clock::now();
   double busySeconds = 0;  // summed wall seconds of the samples run now
   std::size_t next = 0, ranNow = 0;
-  auto report = [&](const std::string& last, bool failed = false) {  // under m
+  auto report = [&](const std::string& last, bool failed = false,
+                    const SampleRecord* record = nullptr) {  // under m
+    prog.lastRecord = record;
     prog.elapsedSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     prog.lastFinished = last;
     prog.lastFailed = failed;
@@ -269,17 +253,18 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
         ranNow > 0 ? busySeconds / static_cast<double>(ranNow) * static_cast<double>(left) / jobs : -1;
     if (left == 0) prog.etaSeconds = 0;
     if (options.progress) options.progress(prog);
+    prog.lastRecord = nullptr;
   };
   {
     std::lock_guard<std::mutex> lock(m);
     report("");
   }
   auto cancelled = [&] { return options.cancel && options.cancel->load(); };
+  const SampleEngine& engine = options.engine ? *options.engine : projectEngine();
   auto worker = [&]() {
-    // One pool per worker, reused by its samples one after another (a pool serves one simulation at a
-    // time); each session is destroyed before the pool.
-    std::unique_ptr<ThreadPool> pool;
-    if (threadsEach > 1 && !todo.empty()) pool = std::make_unique<ThreadPool>(threadsEach);
+    // One engine worker per thread (e.g. its thread pool), made for its first sample and reused by the
+    // next ones; each run ends before the next starts, and before the worker.
+    std::unique_ptr<SampleEngine::Worker> engineWorker;
     while (true) {
       std::size_t i;
       {
@@ -294,13 +279,13 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
       std::optional<SampleRecord> rec;
       const auto t0 = std::chrono::steady_clock::now();
       try {
-        SampleSession session(e, t);
-        if (pool) session.simulation().setExecutor(pool.get());
-        const RunResult rr = session.relax({}, options.cancel);
-        if (rr.status != RunStatus::Cancelled) {
-          SampleRecord r = session.record();
-          if (rr.status == RunStatus::BlewUp) error = t.id + ": " + rr.message;
-          writeSample(e, dir, session, r);
+        if (!engineWorker) engineWorker = engine.worker(e, threadsEach);
+        const auto run = engineWorker->run(t, options.cancel);
+        if (!run->cancelled()) {
+          SampleRecord r = run->record();
+          const std::string failure = run->failure();
+          if (!failure.empty()) error = t.id + ": " + failure;
+          writeSample(e, dir, *run, r);
           rec = std::move(r);
         }
       } catch (const std::exception& ex) {
@@ -321,7 +306,7 @@ SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOpt
         result.errors.push_back(error);
         if (!records[i]) ++prog.failed, ++result.failed;
       }
-      if (finished || !error.empty()) report(t.id, !finished);
+      if (finished || !error.empty()) report(t.id, !finished, finished ? &*records[i] : nullptr);
       const auto g = static_cast<std::size_t>(t.pressureIndex);
       if (--toRun[g] > 0 || !options.extrasAsPressuresFinish || cancelled()) continue;
       std::vector<const SampleRecord*> group;  // complete: no worker writes these records any more

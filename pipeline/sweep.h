@@ -12,6 +12,7 @@
 
 #include "pipeline/analysis.h"
 #include "pipeline/experiment.h"
+#include "pipeline/sample_engine.h"
 #include "pipeline/sample_run.h"
 
 namespace elaston::pipeline {
@@ -21,9 +22,11 @@ struct SweepProgress {
   double elapsedSeconds = 0, etaSeconds = -1;  ///< -1: not known yet
   std::string lastFinished;                    ///< id of the sample that just finished
   bool lastFailed = false;                     ///< ... with no result (an error; nothing written)
-  int jobs = 1;                                ///< samples run at once
-  int threadsPerSample = 1;                    ///< threads that run each sample's lanes
-  int cores = 1;                               ///< the cores the plan was made for
+  /// The record of the sample that just finished (run now); null otherwise. Valid during the call only.
+  const SampleRecord* lastRecord = nullptr;
+  int jobs = 1;              ///< samples run at once
+  int threadsPerSample = 1;  ///< threads that run each sample's lanes
+  int cores = 1;             ///< the cores the plan was made for
 };
 
 struct SweepOptions {
@@ -42,6 +45,9 @@ struct SweepOptions {
   /// extras (force-law table, bootstraps: most of the statistics' time) while the other workers go on
   /// relaxing; analyseStudy() then uses them (SweepResult::extras).
   bool extrasAsPressuresFinish = true;
+  /// Runs each sample; null: projectEngine(). Nothing after the run (files, resume, statistics) depends
+  /// on which engine it was.
+  const SampleEngine* engine = nullptr;
 };
 
 struct SweepResult {
@@ -67,8 +73,11 @@ inline constexpr int kMaxShards = 10000;
 /// results of a different experiment (naming the first key that differs).
 SweepResult runSweep(const Experiment& e, const std::string& dir, const SweepOptions& options = {});
 
-/// Writes one finished sample into dir/samples/<id>/ (elastons.csv, state.h5 as the outputs ask; then
-/// result.json, last). Thread-safe (HDF5 calls are serialised).
+/// Writes one finished sample into dir/samples/<id>/: the engine's files (SampleEngine::Run::writeFiles),
+/// then result.json, last. Thread-safe (HDF5 calls are serialised).
+void writeSample(const Experiment& e, const std::string& dir, const SampleEngine::Run& run,
+                 const SampleRecord& r);
+/// The same for a SampleSession of the project's engine (writeSessionFiles, then result.json).
 void writeSample(const Experiment& e, const std::string& dir, const SampleSession& session,
                  const SampleRecord& r);
 /// Reads samples/<id>/result.json back. Throws PipelineError naming the file if it is not a valid record.

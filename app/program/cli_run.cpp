@@ -6,17 +6,15 @@
 #include <iomanip>
 #include <memory>
 #include <ostream>
+#include <utility>
 
 #include "elaston/stats/format.h"
-#include "pipeline/parallel/thread_pool.h"
 #include "pipeline/analysis.h"
 #include "pipeline/experiment.h"
 #include "pipeline/files.h"
-#include "pipeline/outputs.h"
-#include "pipeline/report.h"
+#include "pipeline/study.h"
 #include "pipeline/sweep.h"
 #include "program/cli_common.h"
-#include "pipeline/statefile/state_file.h"
 
 #ifndef ELASTON_VERSION
 #define ELASTON_VERSION "unknown"
@@ -91,78 +89,52 @@ class ProgressPrinter {
 };
 
 // ---- run ------------------------------------------------------------------------------------------------
-void forceNetworkImage(const Experiment& e, const std::string& dir, const SweepResult& sweep,
-                       const Services& sv, std::vector<std::string>& images, std::ostream& err) {
-  if (!e.outputs.image3d || !e.outputs.figures) return;
-  if (!sv.forceNetworkImage) {
-    err << "note: no 3D image (this build has no force-network renderer)\n";
-    return;
-  }
+// The study's services from the program's: the 3D image needs a renderer and, for VTK, a display.
+StudyServices studyServices(const Services& sv) {
+  StudyServices s;
+  s.figures = sv.figures;
   const char* display = std::getenv("DISPLAY");
-  if (!display || !*display) {
-    err << "note: no 3D image of the force network: no display (run under xvfb-run to get one)\n";
-    return;
+  if (!sv.forceNetworkImage) {
+    s.noImagerNote = "no 3D image (this build has no force-network renderer)";
+  } else if (!display || !*display) {
+    s.noImagerNote = "no 3D image of the force network: no display (run under xvfb-run to get one)";
+  } else {
+    s.forceNetworkImage = sv.forceNetworkImage;
   }
-  const SampleRecord* pick = nullptr;
-  for (auto& r : sweep.records)
-    if (r.converged && (!pick || r.task.pressure > pick->task.pressure)) pick = &r;
-  if (!pick) return;
-  const std::string state = dir + "/samples/" + pick->task.id + "/state.h5";
-  if (!fileExists(state)) {
-    err << "note: no 3D image: " << state << " was not written (outputs.state = false)\n";
-    return;
-  }
-  try {
-    const auto loaded = readStateFile(state);
-    const auto sim = simulationFromState(loaded.state);
-    makeDirectories(dir + "/figures");
-    sv.forceNetworkImage(*sim->snapshot(), dir + "/figures/force_network.png", e.outputs.figureWidth,
-                         e.outputs.figureHeight);
-    images.push_back("force_network.png");
-  } catch (const std::exception& ex) {
-    err << "note: no 3D image: " << ex.what() << "\n";
-  }
+  return s;
 }
 
-int finishStudy(const Experiment& e, const std::string& dir, const SweepResult& sweep, const Services& sv,
-                std::ostream& out, std::ostream& err) {
+// Prints what Study::finish did; returns the exit status.
+int finishStudy(const Study& study, const SweepResult& sweep, std::ostream& out, std::ostream& err) {
+  const std::string& dir = study.dir();
   for (auto& m : sweep.errors) err << "error: " << m << "\n";
-  if (sweep.cancelled) {
-    err << "interrupted: " << sweep.records.size() << " samples are complete in " << dir
-        << "; run the same command again to resume\n";
-    return interruptExitStatus();
+  const StudyFinish f = study.finish(sweep);
+  switch (f.outcome) {
+    case StudyFinish::Outcome::Cancelled:
+      err << "interrupted: " << sweep.records.size() << " samples are complete in " << dir
+          << "; run the same command again to resume\n";
+      return interruptExitStatus();
+    case StudyFinish::Outcome::ShardIncomplete:
+      out << "this shard ran " << sweep.ran << (sweep.ran == 1 ? " sample; " : " samples; ")
+          << sweep.records.size() << " of " << sweep.records.size() + sweep.missing + sweep.failed
+          << " samples are complete in " << dir
+          << ". The last shard to finish writes summary.csv, fits.csv and report.html (or run the same "
+             "command without --shard once the others are done)\n";
+      return sweep.failed > 0 ? 1 : 0;
+    case StudyFinish::Outcome::SamplesFailed:
+      err << "error: " << sweep.failed << (sweep.failed == 1 ? " sample has" : " samples have")
+          << " no result (see above): summary.csv, fits.csv and report.html in " << dir
+          << " were left as they were; " << sweep.records.size()
+          << " samples are complete. Fix the cause and run the same command again to resume\n";
+      return 1;
+    case StudyFinish::Outcome::AnalysisFailed:
+      err << "error: " << f.error << "\n";
+      return 1;
+    case StudyFinish::Outcome::Written:
+      break;
   }
-  if (sweep.missing > 0) {
-    // A shard done before the others: a summary now would describe part of the study.
-    out << "this shard ran " << sweep.ran << (sweep.ran == 1 ? " sample; " : " samples; ")
-        << sweep.records.size() << " of " << sweep.records.size() + sweep.missing + sweep.failed
-        << " samples are complete in " << dir
-        << ". The last shard to finish writes summary.csv, fits.csv and report.html (or run the same "
-           "command without --shard once the others are done)\n";
-    return sweep.failed > 0 ? 1 : 0;
-  }
-  if (sweep.failed > 0) {
-    // A sample with no result (it could not be built, or its files could not be written): a summary,
-    // fits and report without it would describe another study. The old ones stay as they were.
-    err << "error: " << sweep.failed << (sweep.failed == 1 ? " sample has" : " samples have")
-        << " no result (see above): summary.csv, fits.csv and report.html in " << dir
-        << " were left as they were; " << sweep.records.size()
-        << " samples are complete. Fix the cause and run the same command again to resume\n";
-    return 1;
-  }
-  const DirectoryLock lock(dir);  // shards finishing together write the study's files one at a time
-  StudyAnalysis a;
-  try {
-    a = analyseStudy(e, sweep.records, sweep.extras);
-  } catch (const PipelineError& ex) {
-    writeFileAtomic(dir + "/summary.csv", summaryCsv(sweep.records, a));
-    err << "error: " << ex.what() << "\n";
-    return 1;
-  }
-  std::vector<std::string> images;
-  forceNetworkImage(e, dir, sweep, sv, images, err);
-  const auto res = writeStudyOutputs(e, dir, sweep, a, sv.figures, images);
-  for (auto& n : res.notes) err << "note: " << n << "\n";
+  const StudyAnalysis& a = f.analysis;
+  for (auto& n : f.notes) err << "note: " << n << "\n";
   std::size_t conv = a.used.size();
   out << sweep.records.size() << (sweep.records.size() == 1 ? " sample (" : " samples (") << sweep.ran
       << " run now, " << sweep.skipped << " read back), " << conv << " at static equilibrium\n";
@@ -179,7 +151,8 @@ int finishStudy(const Experiment& e, const std::string& dir, const SweepResult& 
         << ", <E> = " << figureNumber(p.pooled.meanEnergy)
         << ", preferred energy law: " << stats::displayName(p.pooled.ml.bestByAicc) << "\n";
   }
-  out << "wrote " << dir << "/" << (e.outputs.report ? "report.html, " : "") << "summary.csv, fits.csv\n";
+  out << "wrote " << dir << "/" << (study.experiment().outputs.report ? "report.html, " : "")
+      << "summary.csv, fits.csv\n";
   return 0;
 }
 
@@ -233,8 +206,7 @@ int runStudyCommand(const std::vector<std::string>& a, const Services& sv, std::
       throw UsageError("elaston run --from: the experiment comes from the state file; no FILE or --preset");
     if (shard.second > 1) throw UsageError("elaston run --from: one sample; --shard splits a sweep");
     refuseStudyDirectory(outDir, "elaston run --from (a new one-sample study)");
-    LoadedState loaded = readStateFile(from);
-    Experiment e = parseExperiment(loaded.meta.experimentJson, Experiment{}, from + " (its experiment)");
+    SavedSample saved = readSavedSample(from);
     for (auto& s : sets) {
       const std::string key = s.substr(0, s.find('='));
       if (key.rfind("tolerances.", 0) != 0 && key.rfind("outputs.", 0) != 0 &&
@@ -243,43 +215,25 @@ int runStudyCommand(const std::vector<std::string>& a, const Services& sv, std::
                          ": with --from only tolerances.*, statistics.* and outputs.* can change (the "
                          "state fixes the rest)");
     }
+    Experiment e = saved.experiment;
     applySettings(e, sets);
-    loaded.state.config.tolerances = e.config.tolerances;
-    SampleTask task;
-    for (auto& t : planSweep(e))
-      if (t.id == loaded.meta.sampleId) task = t;
-    if (task.id.empty()) {
-      task.id = loaded.meta.sampleId.empty() ? "from" : loaded.meta.sampleId;
-      task.pressure = loaded.meta.pressure;
-      task.seed = loaded.meta.seed;
-    }
-    SampleSession session(e, task, simulationFromState(loaded.state));
-    const int lanes = session.simulation().config().integration.lanes;
-    const int threads = threadsPerSample(lanes, 1, availableCores());
-    std::unique_ptr<ThreadPool> pool;
-    if (threads > 1) {
-      pool = std::make_unique<ThreadPool>(threads);
-      session.simulation().setExecutor(pool.get());
-      if (!quiet) err << "its " << lanes << " lanes (integration.lanes) run on " << threads << " threads\n";
-    }
-    makeDirectories(outDir);
-    writeFileAtomic(outDir + "/experiment.json", toJson(e));
-    if (!quiet) err << "continuing " << task.id << " from step " << session.simulation().state().step << "\n";
-    const RunResult rr = session.relax({}, cancelFlag());
-    if (rr.status == RunStatus::Cancelled) {
-      err << "interrupted: nothing written for " << task.id << "\n";
+    const std::string id = saved.task.id;
+    const Study study(e, outDir, studyServices(sv));
+    const ContinuedSample c =
+        study.continueSample(std::move(saved), cancelFlag(), [&](const ContinuedSample& s) {
+          if (quiet) return;
+          if (s.threads > 1)
+            err << "its " << s.lanes << " lanes (integration.lanes) run on " << s.threads << " threads\n";
+          err << "continuing " << id << " from step " << s.step << "\n";
+        });
+    if (c.sweep.cancelled) {
+      err << "interrupted: nothing written for " << id << "\n";
       return interruptExitStatus();
     }
-    const SampleRecord r = session.record();
-    writeSample(e, outDir, session, r);
-    SweepResult sweep;
-    sweep.records.push_back(r);
-    sweep.ran = 1;
-    if (rr.status == RunStatus::BlewUp) sweep.errors.push_back(task.id + ": " + rr.message);
-    out << task.id << ": " << r.status << " after " << rr.steps << " more steps (step "
-        << session.simulation().state().step << "), state hash " << std::hex << r.stateHash << std::dec
-        << "\n";
-    return finishStudy(e, outDir, sweep, sv, out, err);
+    const SampleRecord& r = c.sweep.records.front();
+    out << id << ": " << r.status << " after " << c.steps << " more steps (step " << c.step
+        << "), state hash " << std::hex << r.stateHash << std::dec << "\n";
+    return finishStudy(study, c.sweep, out, err);
   }
 
   const Experiment e = composeExperiment(presetName, file, sets);
@@ -297,8 +251,9 @@ int runStudyCommand(const std::vector<std::string>& a, const Services& sv, std::
                 ? ", shard " + std::to_string(shard.first + 1) + "/" + std::to_string(shard.second)
                 : std::string())
         << " -> " << outDir << "\n";
-  const SweepResult sweep = runSweep(e, outDir, so);
-  return finishStudy(e, outDir, sweep, sv, out, err);
+  const Study study(e, outDir, studyServices(sv));
+  const SweepResult sweep = study.run(so);
+  return finishStudy(study, sweep, out, err);
 }
 
 // The threads line before the first sample (declared and described in cli.h).

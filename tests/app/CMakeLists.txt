@@ -14,6 +14,7 @@ endfunction()
 
 elaston_app_test(test_experiment)
 elaston_app_test(test_sweep)
+elaston_app_test(test_study)
 elaston_app_test(test_cli)
 elaston_app_test(test_cli_conventions)
 elaston_app_test(test_cli_analyze)

@@ -19,10 +19,14 @@
 
 #include "app_test_support.h"
 #include "pipeline/files.h"
+#include "study_compare.h"
 
 using elaston::pipeline::readFile;
+using elaston::testing::endsWith;
+using elaston::testing::filesUnder;
 using elaston::testing::TempDir;
 using elaston::testing::withoutColumn;
+using elaston::testing::withoutWallTime;
 namespace fs = std::filesystem;
 
 namespace {
@@ -54,54 +58,12 @@ Result run(const std::string& locale, const std::string& args) {
                                "LANG=" + locale + " LC_ALL=" + locale + " LC_NUMERIC=" + locale + " ");
 }
 
-// A result.json without its wall time (the only key that differs between equal runs).
-std::string withoutWallTime(const std::string& json) {
-  QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(json)).object();
-  EXPECT_TRUE(o.contains("wall_seconds"));
-  o.remove("wall_seconds");
-  return QJsonDocument(o).toJson().toStdString();
-}
-
-// Every regular file under dir, relative paths, sorted.
-std::vector<std::string> filesUnder(const std::string& dir) {
-  std::vector<std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) out.push_back(fs::relative(e.path(), dir).string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 std::string replaced(std::string s, const std::string& what, const std::string& by) {
   for (auto at = s.find(what); at != std::string::npos; at = s.find(what, at + by.size()))
     s.replace(at, what.size(), by);
   return s;
 }
 
-bool endsWith(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
-// Compares two study directories file by file: text files byte for byte (summary.csv without its
-// wall_seconds column, result.json without its wall_seconds key, report.html without its run-time lines).
-void expectSameStudy(const std::string& a, const std::string& b) {
-  const auto files = filesUnder(a);
-  ASSERT_EQ(files, filesUnder(b));
-  std::size_t compared = 0;
-  for (const std::string& f : files) {
-    const std::string x = readFile(a + "/" + f), y = readFile(b + "/" + f);
-    if (f == "summary.csv") {
-      EXPECT_EQ(withoutColumn(x, "wall_seconds"), withoutColumn(y, "wall_seconds")) << f;
-    } else if (endsWith(f, "result.json")) {
-      EXPECT_EQ(withoutWallTime(x), withoutWallTime(y)) << f;
-    } else if (endsWith(f, ".csv") || endsWith(f, ".json") || endsWith(f, ".svg")) {
-      EXPECT_EQ(x, y) << f;
-    } else {
-      continue;  // HDF5, PNG and the report (which gives wall times) are checked below
-    }
-    ++compared;
-  }
-  EXPECT_GE(compared, 10u);
-}
 }  // namespace
 
 TEST(Locale, QuickStudyWritesTheSameFilesUnderADecimalCommaLocale) {
@@ -112,7 +74,7 @@ TEST(Locale, QuickStudyWritesTheSameFilesUnderADecimalCommaLocale) {
   ASSERT_EQ(de.status, 0) << de.output;
   const Result c = run("C", args + (d / "c"));
   ASSERT_EQ(c.status, 0) << c.output;
-  expectSameStudy(d / "de", d / "c");
+  EXPECT_GE(elaston::testing::expectSameStudy(d / "de", d / "c"), 10u);
   // The numbers are C numbers: no decimal comma in the summary's pressure column and the fits.
   const std::string summary = readFile(d / "de/summary.csv");
   EXPECT_NE(summary.find("\np00_s00,10,"), std::string::npos) << summary.substr(0, 400);

@@ -118,75 +118,15 @@ void SweepPanel::onSweepFinished() {
   updateActions();
   const auto out = sweep_->outcome();
   if (!out) return;
-  const QString dir = QString::fromStdString(out->dir);
-  if (!out->ok) {
-    sweepLabel_->setText(tr("Sweep failed: %1").arg(QString::fromStdString(out->error)));
-    emit sweepFinished(false, QString::fromStdString(out->error));
-    return;
+  // The study finished itself in the runner's thread (pipeline::Study::finish): only its result is shown.
+  const SweepSummary s = SweepRunner::summarise(*out);
+  sweepNotes_ << s.notes;
+  sweepLabel_->setText(s.message);
+  if (s.ok) {
+    sweepChart_->setEnsemble(out->finish.analysis.ensemble);
+    sweepProgress_->setValue(sweepProgress_->maximum());
   }
-  if (out->result.cancelled) {
-    const QString m =
-        tr("Sweep cancelled: %1 samples are complete in %2; run the same sweep again to resume.")
-            .arg(out->result.records.size())
-            .arg(dir);
-    sweepLabel_->setText(m);
-    emit sweepFinished(false, m);
-    return;
-  }
-  if (!out->analysed) {
-    const QString m =
-        tr("Sweep finished, but no analysis: %1").arg(QString::fromStdString(out->analysisError));
-    try {
-      pipeline::writeFileAtomic(out->dir + "/summary.csv",
-                                pipeline::summaryCsv(out->result.records, out->analysis));
-    } catch (const std::exception&) {
-    }
-    sweepLabel_->setText(m);
-    emit sweepFinished(false, m);
-    return;
-  }
-  // Figures are drawn here, in the GUI thread, once the sweep is over (QtCharts and VTK are GUI-thread).
-  const pipeline::Experiment& e = out->experiment;
-  std::vector<std::string> images;
-  if (e.outputs.image3d && e.outputs.state) {
-    const pipeline::SampleRecord* pick = nullptr;
-    for (const auto& r : out->result.records)
-      if (r.converged && (!pick || r.task.pressure > pick->task.pressure)) pick = &r;
-    if (pick) {
-      try {
-        const auto loaded = pipeline::readStateFile(out->dir + "/samples/" + pick->task.id + "/state.h5");
-        const auto sim = pipeline::simulationFromState(loaded.state);
-        pipeline::makeDirectories(out->dir + "/figures");
-        view3d::renderForceNetworkPng(*sim->snapshot(), out->dir + "/figures/force_network.png",
-                                      e.outputs.figureWidth, e.outputs.figureHeight, view_->options());
-        images.push_back("force_network.png");
-      } catch (const std::exception& ex) {
-        sweepNotes_ << tr("no 3D image: %1").arg(QString::fromUtf8(ex.what()));
-      }
-    }
-  }
-  charts::QtChartsFigureRenderer renderer;
-  try {
-    const auto res = pipeline::writeStudyOutputs(e, out->dir, out->result, out->analysis, &renderer, images);
-    for (const auto& n : res.notes) sweepNotes_ << QString::fromStdString(n);
-  } catch (const std::exception& ex) {
-    const QString m =
-        tr("Sweep finished, but its outputs could not be written: %1").arg(QString::fromUtf8(ex.what()));
-    sweepLabel_->setText(m);
-    emit sweepFinished(false, m);
-    return;
-  }
-  sweepChart_->setEnsemble(out->analysis.ensemble);
-  const QString m =
-      tr("Sweep finished: %1 samples (%2 run now, %3 read back, %4 failed) in %5; report.html written.")
-          .arg(out->result.records.size())
-          .arg(out->result.ran)
-          .arg(out->result.skipped)
-          .arg(out->result.failed)
-          .arg(dir);
-  sweepLabel_->setText(m);
-  sweepProgress_->setValue(sweepProgress_->maximum());
-  emit sweepFinished(true, m);
+  emit sweepFinished(s.ok, s.message);
 }
 
 void SweepPanel::sweepDialog() {

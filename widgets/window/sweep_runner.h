@@ -1,14 +1,18 @@
-// A sweep run from the workbench: pipeline::runSweep in a thread of its own (which runs the samples on
-// its own threads), with progress, a point per finished sample for the live sweep chart, and cancel.
-// After the sweep the same thread analyses the study (analyseStudy, with its bootstraps); the figures
-// are drawn afterwards by the caller in the GUI thread (QtCharts is GUI-thread only), so that DIR ends
-// up as `elaston run` writes it. Progress and points cross threads through a mutex-protected mailbox;
-// the notification is a queued call without arguments.
+// A sweep run from the workbench: a pipeline::Study run and finished in a thread of its own (the study runs
+// the samples on threads of its own), with progress, a point per finished sample for the live sweep chart,
+// and cancel. The study writes DIR exactly as `elaston run` does (the same Study::run and Study::finish);
+// only its figures and its 3D image are drawn in the GUI thread (QtCharts and the VTK views are GUI-thread
+// only): the study's thread hands each one over and waits for it. Progress and points cross threads through
+// a mutex-protected mailbox; the notification is a queued call without arguments.
 #pragma once
 
 #include <QObject>
+#include <QString>
+#include <QStringList>
 #include <atomic>
+#include <condition_variable>
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -16,8 +20,8 @@
 #include <thread>
 
 #include "charts/sweep_chart.h"
-#include "pipeline/analysis.h"
 #include "pipeline/experiment.h"
+#include "pipeline/study.h"
 #include "pipeline/sweep.h"
 
 namespace elaston::window {
@@ -26,12 +30,20 @@ namespace elaston::window {
 struct SweepOutcome {
   pipeline::Experiment experiment;
   std::string dir;
-  bool ok = false;    ///< runSweep returned (cancelled or not)
-  std::string error;  ///< runSweep threw (bad directory, different experiment there, ...)
+  bool ok = false;    ///< Study::run returned (cancelled or not)
+  std::string error;  ///< Study::run threw (bad directory, different experiment there, ...)
   pipeline::SweepResult result;
-  bool analysed = false;
-  std::string analysisError;         ///< analyseStudy threw (e.g. no sample converged)
-  pipeline::StudyAnalysis analysis;  ///< points into result.records: keep the two together
+  bool finished = false;         ///< Study::finish returned: `finish` says what it wrote
+  std::string finishError;       ///< Study::finish threw (an output that could not be written)
+  pipeline::StudyFinish finish;  ///< points into result.records: keep the two together
+};
+
+/// What the window shows of an outcome: whether the study's files were written, the status line, and the
+/// notes (figures or the 3D image not drawn, and why).
+struct SweepSummary {
+  bool ok = false;
+  QString message;
+  QStringList notes;
 };
 
 class SweepRunner : public QObject {
@@ -50,6 +62,9 @@ class SweepRunner : public QObject {
   /// The last outcome (after finished()); null before.
   std::shared_ptr<const SweepOutcome> outcome() const { return outcome_; }
 
+  /// The status line and notes of an outcome.
+  static SweepSummary summarise(const SweepOutcome& out);
+
  signals:
   void progressed(const elaston::pipeline::SweepProgress& progress);
   void samplePoint(const elaston::charts::SweepPoint& point);
@@ -60,20 +75,27 @@ class SweepRunner : public QObject {
 
  private:
   void onProgress(const pipeline::SweepProgress& p);  // sweep threads (serialised by runSweep)
+  /// Runs `job` in the GUI thread and waits for it (from the study's thread); rethrows what it threw.
+  /// Throws if the runner is destroyed meanwhile.
+  void inGuiThread(const std::function<void()>& job);
+  void post();  // under mailMutex_: a queued onMail unless one is pending
 
   std::thread thread_;
   std::atomic<bool> cancel_{false};
   bool running_ = false;
   std::shared_ptr<const SweepOutcome> outcome_;
 
+  struct GuiJob;
   std::mutex mailMutex_;
+  std::condition_variable jobDone_;
+  bool closing_ = false;
   bool mailPending_ = false;
   std::deque<pipeline::SweepProgress> progressMail_;
   std::deque<charts::SweepPoint> pointMail_;
+  std::deque<std::shared_ptr<GuiJob>> jobMail_;
   std::shared_ptr<const SweepOutcome> doneMail_;
 
   // Used only by onProgress (serialised) and start (before the thread).
-  std::string dir_;
   std::map<int, double> firstVolume_;  ///< sample index -> volume at the first pressure
   double firstPressure_ = 0;
 };
