@@ -20,5 +20,7 @@ target_include_directories(elaston_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(elaston_pipeline PUBLIC elaston_engine elaston_stats elaston_statefile elaston_pipeline_spec
                                               Qt6::Core Threads::Threads PRIVATE elaston_parallel elaston_warnings)
 target_compile_definitions(elaston_pipeline PRIVATE ELASTON_VERSION="${PROJECT_VERSION}")
+# What the workbench reads off a picked sphere or contact of a shown sample.
+target_sources(elaston_pipeline PRIVATE sample_inspect.cpp)
 # Contact files from other codes (elaston analyze), read and checked row by row.
 target_sources(elaston_pipeline PRIVATE contacts.cpp)

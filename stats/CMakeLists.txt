@@ -8,6 +8,7 @@ add_library(elaston_stats STATIC
   src/polylog.cpp
   src/bose_einstein.cpp
   src/energy_laws.cpp
+  src/fitted_law.cpp
   src/rng.cpp
   src/sampling.cpp
   src/model.cpp

@@ -98,7 +98,8 @@ TEST(Determinism, TheSkinChangesTheSpeedNotTheTrajectory) {
 // elaston_fastmath sets -ffp-contract=off), x87 arithmetic, or another libm's pow/exp/log (the engine
 // calls them for masses and dashpots). So does any change of the engine's results: when one is meant,
 // take the new values from this test's failure message and say why in the commit. The hash reads the
-// doubles' bytes in memory order (little-endian platforms).
+// doubles' bytes in memory order (little-endian platforms). Measured: an engine built with -ffast-math,
+// or with -march=x86-64-v3 -ffp-contract=fast, fails all four (test_golden's files still hold there).
 TEST(Determinism, PinnedStateHashOfAShortTrajectory) {
   const Sample s = test::hcpCube(6, 0.8, 4);
   struct Pinned {

@@ -17,7 +17,10 @@
 //    above grew to at most 1.5e-12 in the stepped frame (measured, frictionless 9e-13), while Kn, Gn or
 //    mu off by 1e-10 still fail it.
 //  - contact sets and contact counts: exact (a contact that appears or vanishes is a failure).
-// This build reproduces the files bit for bit (the figures printed as "max deviation" are 0).
+// This build reproduces the files bit for bit (the figures printed as "max deviation" are 0). Builds
+// whose arithmetic differs stay inside the tolerances while test_determinism's pinned hashes fail
+// (measured): with -ffast-math the deviations were at most 4.2e-14 (rest, moving) and 1.3e-12
+// (stepped); with fused multiply-adds (-march=x86-64-v3 -ffp-contract=fast) 3.4e-14 and 1.2e-12.
 //
 // Regenerate (after a deliberate change of the engine's results, with the reason in the commit):
 //   ELASTON_REGENERATE_GOLDEN=1 ctest --test-dir build/release -R Golden        (frames, same packing)

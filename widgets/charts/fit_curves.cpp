@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
-#include "elaston/stats/distributions.h"
+#include "elaston/stats/fitted_law.h"
 
 namespace elaston::charts {
 
@@ -36,6 +37,14 @@ std::function<double(double)> pdfOf(const Law& law, double amplitude) {
   return [law, amplitude](double x) { return amplitude * law.pdf(x); };
 }
 
+std::optional<stats::FittedEnergyLaw> lawOf(const stats::BoseEinsteinMlFit& fit) {
+  return fit.ok ? stats::FittedEnergyLaw::boseEinstein(fit.beta, fit.mu) : std::nullopt;
+}
+
+std::optional<stats::FittedEnergyLaw> lawOf(const stats::MaxwellBoltzmannMlFit& fit) {
+  return fit.ok ? stats::FittedEnergyLaw::maxwellBoltzmann(fit.beta) : std::nullopt;
+}
+
 }  // namespace
 
 Curve histogramFitCurve(const stats::HistogramFit& fit, CurveRange range, double kn, int n) {
@@ -43,29 +52,38 @@ Curve histogramFitCurve(const stats::HistogramFit& fit, CurveRange range, double
   if (force && !(kn > 0.0 && std::isfinite(kn))) {
     throw std::invalid_argument("histogramFitCurve: a force fit needs kn > 0 to draw its law");
   }
-  if (!fit.ok || !(fit.beta > 0.0) || !std::isfinite(fit.beta)) return {};
+  if (!fit.ok || fit.model == stats::ModelKind::Gamma) return {};
+  const auto law = fit.model == stats::ModelKind::BoseEinstein
+                       ? stats::FittedEnergyLaw::boseEinstein(fit.beta, fit.mu)
+                       : stats::FittedEnergyLaw::maxwellBoltzmann(fit.beta);
+  if (!law) return {};
   const double a = std::isfinite(fit.amplitude) ? fit.amplitude : 1.0;
-  const bool be = fit.model == stats::ModelKind::BoseEinstein && std::isfinite(fit.mu);
-  if (fit.model == stats::ModelKind::Gamma) return {};
-  if (be) {
-    const stats::BoseEinsteinEnergy law(fit.beta, std::min(fit.mu, 0.0));
-    if (force) return sampleCurve(pdfOf(stats::BoseEinsteinForce(law, kn), a), range, n);
-    return sampleCurve(pdfOf(law, a), range, n);
+  if (force) {
+    const auto pdf = law->forcePdf(kn);
+    return sampleCurve([&pdf, a](double x) { return a * pdf(x); }, range, n);
   }
-  const stats::MaxwellBoltzmannEnergy law(fit.beta);
-  if (force) return sampleCurve(pdfOf(stats::MaxwellBoltzmannForce(law, kn), a), range, n);
-  return sampleCurve(pdfOf(law, a), range, n);
+  return sampleCurve(pdfOf(*law, a), range, n);
 }
 
 Curve boseEinsteinCurve(const stats::BoseEinsteinMlFit& fit, CurveRange range, int n) {
-  if (!fit.ok || !(fit.beta > 0.0) || !std::isfinite(fit.beta) || std::isnan(fit.mu)) return {};
-  if (std::isinf(fit.mu)) return sampleCurve(pdfOf(stats::MaxwellBoltzmannEnergy(fit.beta), 1.0), range, n);
-  return sampleCurve(pdfOf(stats::BoseEinsteinEnergy(fit.beta, std::min(fit.mu, 0.0)), 1.0), range, n);
+  const auto law = lawOf(fit);
+  return law ? sampleCurve(pdfOf(*law, 1.0), range, n) : Curve{};
 }
 
 Curve maxwellBoltzmannCurve(const stats::MaxwellBoltzmannMlFit& fit, CurveRange range, int n) {
-  if (!fit.ok || !(fit.beta > 0.0) || !std::isfinite(fit.beta)) return {};
-  return sampleCurve(pdfOf(stats::MaxwellBoltzmannEnergy(fit.beta), 1.0), range, n);
+  const auto law = lawOf(fit);
+  return law ? sampleCurve(pdfOf(*law, 1.0), range, n) : Curve{};
+}
+
+Curve boseEinsteinForceCurve(const stats::BoseEinsteinMlFit& fit, double kn, CurveRange range, int n) {
+  const auto law = lawOf(fit);
+  return law ? sampleCurve(law->forcePdf(kn), range, n) : Curve{};
+}
+
+Curve maxwellBoltzmannForceCurve(const stats::MaxwellBoltzmannMlFit& fit, double kn, CurveRange range,
+                                 int n) {
+  const auto law = lawOf(fit);
+  return law ? sampleCurve(law->forcePdf(kn), range, n) : Curve{};
 }
 
 CurveRange curveRange(const stats::Histogram& histogram) {

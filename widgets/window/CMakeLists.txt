@@ -1,4 +1,5 @@
-# elaston_window: the workbench's main window (live 3D force chains, live fitted histograms, sweeps) and
+# elaston_window: the workbench's main window, a composition of panels (the view, the fits, the sweep, the
+# status line, the file actions and the menus: live 3D force chains, live fitted histograms, sweeps), and
 # runWorkbench(), which `elaston` calls with no arguments. The simulation and the fits run in worker
 # threads (session_controller.h). No VTK header is included here: the 3D view is elaston_view3d's.
 add_library(elaston_window STATIC
@@ -7,7 +8,14 @@ add_library(elaston_window STATIC
   session_workers.h
   control_panel.cpp
   sweep_runner.cpp
+  heavy_pacer.h
+  held_repaints.h
+  view_panel.cpp
+  fits_panel.cpp
   sweep_panel.cpp
+  status_line.cpp
+  file_actions.cpp
+  window_actions.cpp
   main_window.cpp
   workbench.cpp)
 target_include_directories(elaston_window PUBLIC ${PROJECT_SOURCE_DIR}/widgets)

@@ -1,0 +1,340 @@
+#include "window/file_actions.h"
+
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QLabel>
+#include <QMainWindow>
+#include <QMenu>
+#include <QMessageBox>
+#include <QSettings>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <cstdio>
+#include <exception>
+
+#include "charts/histogram_chart.h"
+#include "charts/sweep_chart.h"
+#include "elaston/view3d/force_network_view.h"
+#include "pipeline/files.h"
+#include "pipeline/outputs.h"
+#include "pipeline/sample_run.h"
+#include "pipeline/statefile/state_file.h"
+#include "window/control_panel.h"
+#include "window/fits_panel.h"
+#include "window/session_controller.h"
+#include "window/sweep_panel.h"
+#include "window/view_panel.h"
+
+namespace elaston::window {
+
+namespace {
+constexpr int kMaxRecent = 8;
+}  // namespace
+
+FileActions::FileActions(const Parts& parts, QObject* parent) : QObject(parent), p_(parts) {
+  connect(this, &FileActions::saveFailed, this, [this](const QString& m) {
+    tell(tr("Not saved: %1").arg(m), 15000);
+    if (interactiveSave_) QMessageBox::warning(p_.window, tr("Save sample"), m);
+    interactiveSave_ = false;
+  });
+  connect(this, &FileActions::sampleSaved, this, [this] { interactiveSave_ = false; });
+}
+
+void FileActions::setRecentMenu(QMenu* menu) {
+  recentMenu_ = menu;
+  rebuildRecentMenu();
+}
+
+void FileActions::tell(const QString& message, int ms) {
+  p_.window->statusBar()->showMessage(message, ms);
+}
+
+void FileActions::addRecent(const QString& path) {
+  QStringList list = p_.settings->value("files/recent").toStringList();
+  const QString abs = QFileInfo(path).absoluteFilePath();
+  list.removeAll(abs);
+  list.prepend(abs);
+  while (list.size() > kMaxRecent) list.removeLast();
+  p_.settings->setValue("files/recent", list);
+  rebuildRecentMenu();
+}
+
+void FileActions::rebuildRecentMenu() {
+  recentMenu_->clear();
+  const QStringList list = p_.settings->value("files/recent").toStringList();
+  int i = 0;
+  for (const QString& p : list) {
+    QAction* a = recentMenu_->addAction(QStringLiteral("&%1 %2").arg(++i).arg(QFileInfo(p).fileName()));
+    a->setToolTip(p);
+    a->setStatusTip(p);
+    connect(a, &QAction::triggered, this, [this, p] {
+      const QString err = openSample(p);
+      if (!err.isEmpty()) QMessageBox::warning(p_.window, tr("Open sample"), err);
+    });
+  }
+  recentMenu_->setEnabled(!list.isEmpty());
+  if (!list.isEmpty()) {
+    recentMenu_->addSeparator();
+    recentMenu_->addAction(tr("Clear the list"), this, [this] {
+      p_.settings->setValue("files/recent", QStringList());
+      rebuildRecentMenu();
+    });
+  }
+}
+
+QString FileActions::lastDir(const QString& key) const {
+  return p_.settings->value("dirs/" + key, QDir::homePath()).toString();
+}
+
+void FileActions::setLastDir(const QString& key, const QString& path) {
+  const QFileInfo fi(path);
+  p_.settings->setValue("dirs/" + key, fi.isDir() ? fi.absoluteFilePath() : fi.absolutePath());
+}
+
+QString FileActions::openSample(const QString& path) {
+  try {
+    const std::string p = path.toStdString();
+    pipeline::LoadedState loaded = pipeline::readStateFile(p);
+    SessionSetup s;
+    s.experiment = pipeline::parseExperiment(loaded.meta.experimentJson, pipeline::Experiment{}, p);
+    s.task.id = loaded.meta.sampleId;
+    s.task.pressure = loaded.meta.pressure;
+    s.task.seed = loaded.meta.seed;
+    int pi = -1, si = -1;
+    if (std::sscanf(loaded.meta.sampleId.c_str(), "p%d_s%d", &pi, &si) == 2) {
+      s.task.pressureIndex = pi;
+      s.task.sampleIndex = si;
+    }
+    // The live Kn and tolerances are those of the state (the experiment's may predate a live change).
+    s.experiment.config.material.kn = loaded.state.config.material.kn;
+    auto sim = pipeline::simulationFromState(loaded.state);
+    p_.shown->setup = s;
+    p_.controls->setSetup(s);
+    p_.controller->adopt(s, std::move(sim));
+    currentPath_ = path;
+    addRecent(path);
+    setLastDir("samples", path);
+    tell(tr("Opened %1").arg(path), 5000);
+    return {};
+  } catch (const std::exception& ex) {
+    return QString::fromUtf8(ex.what());
+  }
+}
+
+void FileActions::saveSample(const QString& path) {
+  pendingSavePath_ = path;
+  p_.controller->requestState();
+}
+
+void FileActions::onState(std::shared_ptr<const SavedState> state) {
+  if (pendingSavePath_.isEmpty()) return;
+  const QString path = pendingSavePath_;
+  pendingSavePath_.clear();
+  try {
+    pipeline::StateFileMeta meta;
+    meta.experimentJson = state->experimentJson;
+    meta.sampleId = state->task.id;
+    meta.pressure = state->task.pressure;
+    meta.seed = state->task.seed;
+    meta.status = state->status;
+    pipeline::writeStateFile(path.toStdString(), state->state, meta);
+  } catch (const std::exception& ex) {
+    emit saveFailed(QString::fromUtf8(ex.what()));
+    return;
+  }
+  currentPath_ = path;
+  addRecent(path);
+  setLastDir("samples", path);
+  tell(tr("Saved %1").arg(path), 5000);
+  emit sampleSaved(path, static_cast<quint64>(state->stateHash));
+}
+
+QString FileActions::exportCharts(const QString& dir, int width, int height) {
+  try {
+    pipeline::makeDirectories(dir.toStdString());
+    const std::string d = dir.toStdString() + "/";
+    p_.fits->energyChart()->exportFigure(d + "energy_histogram.png", d + "energy_histogram.svg", width,
+                                         height);
+    p_.fits->forceChart()->exportFigure(d + "force_histogram.png", d + "force_histogram.svg", width, height);
+    if (!p_.sweep->chart()->samples().empty()) {
+      p_.sweep->chart()->exportFigure(charts::SweepChart::Panel::BetaVsWork, d + "beta_vs_work.png",
+                                      d + "beta_vs_work.svg", width, height);
+      p_.sweep->chart()->exportFigure(charts::SweepChart::Panel::EnergyVsInverseBeta,
+                                      d + "energy_vs_inverse_beta.png", d + "energy_vs_inverse_beta.svg",
+                                      width, height);
+    }
+    return {};
+  } catch (const std::exception& ex) {
+    return QString::fromUtf8(ex.what());
+  }
+}
+
+QString FileActions::exportViewImage(const QString& path, int width, int height) {
+  try {
+    p_.view->view()->saveImage(path, width, height);
+    return {};
+  } catch (const std::exception& ex) {
+    return QString::fromUtf8(ex.what());
+  }
+}
+
+QString FileActions::exportElastonsCsv(const QString& path) {
+  if (!p_.shown->frame || !p_.shown->frame->snapshot) return tr("no sample to export yet");
+  try {
+    pipeline::writeFileAtomic(
+        path.toStdString(),
+        pipeline::elastonsCsv(*p_.shown->frame->snapshot,
+                              "at step " + std::to_string(p_.shown->frame->snapshot->observables.step)));
+    return {};
+  } catch (const std::exception& ex) {
+    return QString::fromUtf8(ex.what());
+  }
+}
+
+QString FileActions::exportNetwork(const QString& path) {
+  if (!p_.shown->frame || !p_.shown->frame->snapshot) return tr("no sample to export yet");
+  try {
+    pipeline::NetworkFileMeta meta;
+    meta.sampleId = p_.shown->setup.task.id;
+    meta.pressure = p_.shown->frame->status.pressure;
+    meta.kn = p_.shown->frame->status.kn;
+    pipeline::writeNetworkFile(path.toStdString(), *p_.shown->frame->snapshot, meta);
+    return {};
+  } catch (const std::exception& ex) {
+    return QString::fromUtf8(ex.what());
+  }
+}
+
+QString FileActions::exportHistogramsCsv(const QString& dir) {
+  try {
+    pipeline::makeDirectories(dir.toStdString());
+    const std::string d = dir.toStdString() + "/";
+    pipeline::writeFileAtomic(d + "energy_histogram.csv",
+                              pipeline::figureCsv(p_.fits->energyChart()->figureSpec()));
+    pipeline::writeFileAtomic(d + "force_histogram.csv",
+                              pipeline::figureCsv(p_.fits->forceChart()->figureSpec()));
+    return {};
+  } catch (const std::exception& ex) {
+    return QString::fromUtf8(ex.what());
+  }
+}
+
+void FileActions::openDialog() {
+  const QString path = QFileDialog::getOpenFileName(p_.window, tr("Open sample"), lastDir("samples"),
+                                                    tr("Elaston state (*.h5 *.hdf5);;All files (*)"));
+  if (path.isEmpty()) return;
+  const QString err = openSample(path);
+  if (!err.isEmpty()) QMessageBox::warning(p_.window, tr("Open sample"), err);
+}
+
+void FileActions::saveAction(bool askPath) {
+  QString path = currentPath_;
+  if (askPath || path.isEmpty()) {
+    path = QFileDialog::getSaveFileName(
+        p_.window, tr("Save sample"),
+        lastDir("samples") + "/" + QString::fromStdString(p_.shown->setup.task.id) + ".h5",
+        tr("Elaston state (*.h5)"));
+    if (path.isEmpty()) return;
+    if (QFileInfo(path).suffix().isEmpty()) path += ".h5";
+  }
+  interactiveSave_ = true;  // a failure is shown in a dialog (tests call saveSample directly)
+  saveSample(path);
+}
+
+void FileActions::exportChartsDialog() {
+  const QString dir =
+      QFileDialog::getExistingDirectory(p_.window, tr("Export charts into folder"), lastDir("exports"));
+  if (dir.isEmpty()) return;
+  setLastDir("exports", dir);
+  const QString err = exportCharts(dir);
+  if (!err.isEmpty())
+    QMessageBox::warning(p_.window, tr("Export charts"), err);
+  else
+    tell(tr("Charts written to %1").arg(dir), 5000);
+}
+
+void FileActions::exportViewDialog() {
+  QDialog dlg(p_.window);
+  dlg.setWindowTitle(tr("Export 3D view"));
+  auto* form = new QFormLayout(&dlg);
+  auto* w = new QSpinBox(&dlg);
+  auto* h = new QSpinBox(&dlg);
+  for (QSpinBox* b : {w, h}) {
+    b->setRange(16, 16384);
+    b->setSuffix(tr(" px"));
+    b->setToolTip(tr("Accepted: 16 to 16384 pixels"));
+  }
+  w->setValue(p_.settings->value("export/viewWidth", 1920).toInt());
+  h->setValue(p_.settings->value("export/viewHeight", 1080).toInt());
+  form->addRow(tr("Width"), w);
+  form->addRow(tr("Height"), h);
+  auto* sizeMessage = new QLabel(&dlg);
+  sizeMessage->setStyleSheet("color: #b00020;");
+  sizeMessage->setWordWrap(true);
+  form->addRow(sizeMessage);
+  auto* typed = new TypedValueGuard([sizeMessage](const QString& m) { sizeMessage->setText(m); }, &dlg);
+  typed->watch(w, tr("Width"));
+  typed->watch(h, tr("Height"));
+  auto* bb = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dlg);
+  form->addRow(bb);
+  connect(bb, &QDialogButtonBox::accepted, &dlg, &QDialog::accept);
+  connect(bb, &QDialogButtonBox::rejected, &dlg, &QDialog::reject);
+  if (dlg.exec() != QDialog::Accepted) return;
+  p_.settings->setValue("export/viewWidth", w->value());
+  p_.settings->setValue("export/viewHeight", h->value());
+  QString path = QFileDialog::getSaveFileName(
+      p_.window, tr("Export 3D view"), lastDir("exports") + "/force_network.png", tr("PNG image (*.png)"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += ".png";
+  setLastDir("exports", path);
+  const QString err = exportViewImage(path, w->value(), h->value());
+  if (!err.isEmpty())
+    QMessageBox::warning(p_.window, tr("Export 3D view"), err);
+  else
+    tell(tr("Wrote %1").arg(path), 5000);
+}
+
+void FileActions::exportElastonsDialog() {
+  QString path = QFileDialog::getSaveFileName(p_.window, tr("Export elastons"),
+                                              lastDir("exports") + "/elastons.csv", tr("CSV (*.csv)"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += ".csv";
+  setLastDir("exports", path);
+  const QString err = exportElastonsCsv(path);
+  if (!err.isEmpty())
+    QMessageBox::warning(p_.window, tr("Export elastons"), err);
+  else
+    tell(tr("Wrote %1").arg(path), 5000);
+}
+
+void FileActions::exportNetworkDialog() {
+  QString path =
+      QFileDialog::getSaveFileName(p_.window, tr("Export the contact network"),
+                                   lastDir("exports") + "/network.vtkhdf", tr("VTKHDF (*.vtkhdf *.hdf)"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += ".vtkhdf";
+  setLastDir("exports", path);
+  const QString err = exportNetwork(path);
+  if (!err.isEmpty())
+    QMessageBox::warning(p_.window, tr("Export the contact network"), err);
+  else
+    tell(tr("Wrote %1").arg(path), 5000);
+}
+
+void FileActions::exportHistogramsDialog() {
+  const QString dir =
+      QFileDialog::getExistingDirectory(p_.window, tr("Export histograms into folder"), lastDir("exports"));
+  if (dir.isEmpty()) return;
+  setLastDir("exports", dir);
+  const QString err = exportHistogramsCsv(dir);
+  if (!err.isEmpty())
+    QMessageBox::warning(p_.window, tr("Export histograms"), err);
+  else
+    tell(tr("Histograms written to %1").arg(dir), 5000);
+}
+
+}  // namespace elaston::window

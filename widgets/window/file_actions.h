@@ -1,0 +1,93 @@
+// The workbench's file actions: open a sample's state file (and the recent files), save the sample,
+// export the charts, the 3D view, the elastons, the contact network and the histograms, with their
+// dialogs and the folders they remember. GUI thread only.
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <memory>
+
+#include "window/live_types.h"
+
+class QMainWindow;
+class QMenu;
+class QSettings;
+
+namespace elaston::window {
+
+class ControlPanel;
+class FitsPanel;
+class SessionController;
+class SweepPanel;
+class ViewPanel;
+
+/// The sample the window shows: its setup (with the live changes made since it was built) and its last
+/// frame. The window's; the file actions read it and an opened sample replaces it.
+struct ShownSample {
+  SessionSetup setup;
+  std::shared_ptr<const LiveFrame> frame;
+};
+
+class FileActions : public QObject {
+  Q_OBJECT
+
+ public:
+  /// The parts of the window the files come from and go to.
+  struct Parts {
+    QMainWindow* window = nullptr;  ///< the dialogs' parent, whose status bar tells what was written
+    QSettings* settings = nullptr;
+    ShownSample* shown = nullptr;
+    SessionController* controller = nullptr;
+    ControlPanel* controls = nullptr;
+    ViewPanel* view = nullptr;
+    FitsPanel* fits = nullptr;
+    SweepPanel* sweep = nullptr;
+  };
+  explicit FileActions(const Parts& parts, QObject* parent = nullptr);
+
+  // Each returns an error message, empty on success (the dialogs show it).
+  /// Reads a state file and continues its sample (its experiment from the file's metadata).
+  QString openSample(const QString& path);
+  /// Asks the worker for the state and writes it (sampleSaved() or saveFailed() follow).
+  void saveSample(const QString& path);
+  /// energy_histogram, force_histogram (and the sweep panels if they hold points) as PNG and SVG.
+  QString exportCharts(const QString& dir, int width = 1000, int height = 720);
+  QString exportViewImage(const QString& path, int width, int height);
+  QString exportElastonsCsv(const QString& path);
+  /// The spheres and the contact network as network.vtkhdf (ParaView, h5py; docs/network_vtkhdf.md).
+  QString exportNetwork(const QString& path);
+  /// energy_histogram.csv and force_histogram.csv (series, x, y, y_error as the pipeline writes them).
+  QString exportHistogramsCsv(const QString& dir);
+
+  /// The worker's copy of the state, for a save asked for.
+  void onState(std::shared_ptr<const SavedState> state);
+
+  // The menu actions: a dialog, then the call above (a failure in a message box).
+  void openDialog();
+  void saveAction(bool askPath);
+  void exportChartsDialog();
+  void exportViewDialog();
+  void exportElastonsDialog();
+  void exportNetworkDialog();
+  void exportHistogramsDialog();
+  /// The File menu's "Open recent" submenu, filled from the settings.
+  void setRecentMenu(QMenu* menu);
+
+ signals:
+  void sampleSaved(const QString& path, quint64 stateHash);
+  void saveFailed(const QString& message);
+
+ private:
+  void addRecent(const QString& path);
+  void rebuildRecentMenu();
+  QString lastDir(const QString& key) const;
+  void setLastDir(const QString& key, const QString& path);
+  void tell(const QString& message, int ms);
+
+  Parts p_;
+  QString currentPath_, pendingSavePath_;
+  bool interactiveSave_ = false;
+  QMenu* recentMenu_ = nullptr;
+};
+
+}  // namespace elaston::window
