@@ -22,5 +22,8 @@ target_link_libraries(elaston_pipeline PUBLIC elaston_engine elaston_stats elast
 target_compile_definitions(elaston_pipeline PRIVATE ELASTON_VERSION="${PROJECT_VERSION}")
 # What the workbench reads off a picked sphere or contact of a shown sample.
 target_sources(elaston_pipeline PRIVATE sample_inspect.cpp)
+# The experiment's parts (the keys and --set, JSON, presets) and the report's sections.
+target_sources(elaston_pipeline PRIVATE experiment_keys.cpp experiment_json.cpp experiment_presets.cpp
+                                        report_verdict.cpp report_sections.cpp)
 # Contact files from other codes (elaston analyze), read and checked row by row.
 target_sources(elaston_pipeline PRIVATE contacts.cpp)

@@ -1,6 +1,7 @@
 # Pipeline and command-line tests (label "app"). test_cli drives the real `elaston` binary (path passed in
-# ELASTON_BIN), so the figures come from the real renderer; the rest run in-process (test_report runs the
-# binary once too). test_report reads recorded contacts from data/ (ELASTON_TEST_DATA).
+# ELASTON_BIN), so the figures come from the real renderer; the rest run in-process (test_report and
+# test_report_tables run the binary once each too). test_report reads recorded contacts from data/
+# (ELASTON_TEST_DATA).
 function(elaston_app_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE elaston_pipeline elaston_cli Qt6::Gui elaston_warnings GTest::gtest_main)
@@ -20,6 +21,7 @@ elaston_app_test(test_cli_conventions)
 elaston_app_test(test_cli_analyze)
 elaston_app_test(test_outputs)
 elaston_app_test(test_report)
+elaston_app_test(test_report_tables)
 elaston_app_test(test_wall_layer)
 elaston_app_test(test_triaxial_cli)
 target_compile_definitions(test_report PRIVATE ELASTON_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
