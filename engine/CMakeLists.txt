@@ -5,6 +5,9 @@ add_library(elaston_engine STATIC
   src/neighbors.cpp
   src/forces.cpp
   src/simulation.cpp
+  src/step.cpp
+  src/walls.cpp
+  src/fire.cpp
   src/run.cpp
   src/observables.cpp)
 add_library(elaston::engine ALIAS elaston_engine)

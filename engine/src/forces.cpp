@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "contact_laws.h"
+
 namespace elaston::detail {
 
 namespace {
@@ -14,7 +16,7 @@ inline double keepIf(double x, std::uint64_t mask) {
   return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) & mask);
 }
 
-template <bool Book>
+template <class Law, bool Book>
 void frictionlessKernel(const State& s, std::int32_t b, std::int32_t e, Vec3* __restrict F,
                         Vec3* __restrict FD, const ContactParams& p) {
   const std::int32_t* __restrict pi = s.list.pi.data();
@@ -37,7 +39,7 @@ void frictionlessKernel(const State& s, std::int32_t b, std::int32_t e, Vec3* __
     double fd = -gn * vn;
     if (__builtin_expect((touching & -static_cast<std::uint64_t>(delta < std::abs(vn) * dt)) != 0, 0))
       fd = dashpotForce(gn, vn, delta, dt);  // contact onset: the partial-step dashpot
-    const double fs = keepIf(kn * delta + fd, touching) * inv;
+    const double fs = keepIf(Law::elasticForce(kn, delta) + fd, touching) * inv;
     F[i].x += fs * dx;
     F[i].y += fs * dy;
     F[i].z += fs * dz;
@@ -56,18 +58,9 @@ void frictionlessKernel(const State& s, std::int32_t b, std::int32_t e, Vec3* __
   }
 }
 
-}  // namespace
-
-void pairForcesFrictionless(const State& s, std::int32_t b, std::int32_t e, Vec3* __restrict F,
-                            Vec3* __restrict FD, const ContactParams& p) {
-  if (FD)
-    frictionlessKernel<true>(s, b, e, F, FD, p);
-  else
-    frictionlessKernel<false>(s, b, e, F, nullptr, p);
-}
-
-void pairForcesFrictional(State& s, std::int32_t b, std::int32_t e, Vec3* F, Vec3* T, Vec3* FD, Vec3* FT,
-                          const ContactParams& p, bool advance) {
+template <class Law>
+void frictionalKernel(State& s, std::int32_t b, std::int32_t e, Vec3* F, Vec3* T, Vec3* FD, Vec3* FT,
+                      const ContactParams& p, bool advance) {
   const auto& pi = s.list.pi;
   const auto& pj = s.list.pj;
   for (std::int32_t k = b; k < e; ++k) {
@@ -93,7 +86,7 @@ void pairForcesFrictional(State& s, std::int32_t b, std::int32_t e, Vec3* F, Vec
     const double vnd = dot(vd, n);
     const Vec3 vtd = vd - n * vnd;
     const double fdn = dashpotForce(p.gn, vnd, delta, p.dt);
-    const double fn = p.kn * delta + fdn;
+    const double fn = Law::elasticForce(p.kn, delta) + fdn;
     Vec3 ft;
     if (advance) {
       // Keep the spring in the tangent plane as the contact rotates, with its length preserved.
@@ -126,7 +119,8 @@ void pairForcesFrictional(State& s, std::int32_t b, std::int32_t e, Vec3* F, Vec
   }
 }
 
-void wallForces(const State& s, std::int32_t i0, std::int32_t i1, Vec3* F, Vec3* FD, WallAccum& acc,
+template <class Law>
+void wallKernel(const State& s, std::int32_t i0, std::int32_t i1, Vec3* F, Vec3* FD, WallAccum& acc,
                 const ContactParams& p) {
   for (int w = 0; w < 6; ++w) {
     const auto& cand = s.list.wall[w];
@@ -144,7 +138,7 @@ void wallForces(const State& s, std::int32_t i0, std::int32_t i1, Vec3* F, Vec3*
       // Normal points from the wall into the sample; vn > 0 when the sphere leaves the wall.
       const double vn = high ? V - vel[i][a] : vel[i][a] - V;
       const double fd = dashpotForce(p.gn, vn, delta, p.dt);
-      const double fn = p.kw * delta + fd;
+      const double fn = Law::elasticForce(p.kw, delta) + fd;
       const double sgn = high ? -1.0 : 1.0;  // direction of the force on the sphere along +axis
       F[i][a] += sgn * fn;
       fw -= sgn * fn;
@@ -154,6 +148,30 @@ void wallForces(const State& s, std::int32_t i0, std::int32_t i1, Vec3* F, Vec3*
     acc.force[w] += fw;
     acc.dashForce[w] += fdw;
   }
+}
+
+}  // namespace
+
+void pairForcesFrictionless(const State& s, std::int32_t b, std::int32_t e, Vec3* __restrict F,
+                            Vec3* __restrict FD, const ContactParams& p) {
+  withContactLaw(p.law, [&](auto law) {
+    using Law = decltype(law);
+    if (FD)
+      frictionlessKernel<Law, true>(s, b, e, F, FD, p);
+    else
+      frictionlessKernel<Law, false>(s, b, e, F, nullptr, p);
+  });
+}
+
+void pairForcesFrictional(State& s, std::int32_t b, std::int32_t e, Vec3* F, Vec3* T, Vec3* FD, Vec3* FT,
+                          const ContactParams& p, bool advance) {
+  withContactLaw(p.law,
+                 [&](auto law) { frictionalKernel<decltype(law)>(s, b, e, F, T, FD, FT, p, advance); });
+}
+
+void wallForces(const State& s, std::int32_t i0, std::int32_t i1, Vec3* F, Vec3* FD, WallAccum& acc,
+                const ContactParams& p) {
+  withContactLaw(p.law, [&](auto law) { wallKernel<decltype(law)>(s, i0, i1, F, FD, acc, p); });
 }
 
 }  // namespace elaston::detail

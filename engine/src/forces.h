@@ -4,11 +4,14 @@
 #include <array>
 #include <cmath>
 
+#include "elaston/contact_law.h"
 #include "elaston/state.h"
 
 namespace elaston::detail {
 
 struct ContactParams {
+  /// The normal law of the springs (contact_laws.h): the kernels run the instantiation for it.
+  ContactLawKind law = ContactLawKind::Linear;
   double kn = 0, gn = 0, kw = 0, kt = 0, gt = 0, mu = 0, dt = 0;
   /// Velocities the dashpots see: the predicted full-step velocities v(t + dt/2) + dt/2 a(t) during a
   /// step (the half-step velocity lags by dt/2, a first-order error), the state's velocities otherwise.
@@ -27,7 +30,8 @@ inline double dashpotForce(double gn, double vn, double delta, double dt) {
   return delta < std::abs(vn) * dt ? part : full;
 }
 
-/// Frictionless sphere-sphere forces of pairs [b, e) of the list, added into F.
+/// Frictionless sphere-sphere forces of pairs [b, e) of the list, added into F, under the law p.law
+/// (chosen once per call, outside the loop).
 /// The loop has no data-dependent branch but the rare contact onset: non-touching pairs add +0.0
 /// through a bit mask (a plain `?:` select was compiled back into a branch on whether the pair touches,
 /// and the loop's speed then depended on the code layout).

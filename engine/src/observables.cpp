@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "contact_laws.h"
 #include "neighbors.h"
 #include "sim_impl.h"
 #include "validate.h"
@@ -17,7 +18,14 @@ using detail::Clock;
 using detail::KickBooks;
 using detail::seconds;
 
+// The energies and elastic forces below are the run's contact law's (contact_laws.h), resolved once
+// per call by withContactLaw.
 double Simulation::elasticEnergy_() const {
+  return detail::withContactLaw(impl_->cp.law, [&](auto law) { return elasticEnergyOf_(law); });
+}
+
+template <class Law>
+double Simulation::elasticEnergyOf_(Law) const {
   const auto& cp = impl_->cp;
   double e = 0;
   const auto& L = s_.list;
@@ -25,7 +33,7 @@ double Simulation::elasticEnergy_() const {
     const auto i = L.pi[k], j = L.pj[k];
     const double d = s_.radius[i] + s_.radius[j] - norm(s_.x[i] - s_.x[j]);
     if (d > 0) {
-      e += 0.5 * cp.kn * d * d;
+      e += Law::storedEnergy(cp.kn, d);
       if (frictional()) e += 0.5 * cp.kt * norm2(s_.history[k]);
     }
   }
@@ -36,13 +44,18 @@ double Simulation::elasticEnergy_() const {
         const double dist =
             wallIsHigh(w) ? s_.walls.position[w] - s_.x[i][a] : s_.x[i][a] - s_.walls.position[w];
         const double d = s_.radius[i] - dist;
-        if (d > 0) e += 0.5 * cp.kw * d * d;
+        if (d > 0) e += Law::storedEnergy(cp.kw, d);
       }
     }
   return e;
 }
 
 std::vector<Elaston> Simulation::elastons() const {
+  return detail::withContactLaw(impl_->cp.law, [&](auto law) { return elastonsOf_(law); });
+}
+
+template <class Law>
+std::vector<Elaston> Simulation::elastonsOf_(Law) const {
   const auto& cp = impl_->cp;
   std::vector<Elaston> out;
   const auto& L = s_.list;
@@ -62,8 +75,8 @@ std::vector<Elaston> Simulation::elastons() const {
     Vec3 vrel = s_.v[i] - s_.v[j];
     if (frictional()) vrel -= cross(s_.omega[i] * s_.radius[i] + s_.omega[j] * s_.radius[j], e.normal);
     const double vn = dot(vrel, e.normal);
-    e.normalForce = cp.kn * delta - cp.gn * vn;
-    e.energy = 0.5 * cp.kn * delta * delta;
+    e.normalForce = Law::elasticForce(cp.kn, delta) - cp.gn * vn;
+    e.energy = Law::storedEnergy(cp.kn, delta);
     if (frictional()) {
       const Vec3 vt = vrel - e.normal * vn;
       e.tangentialForce = norm(s_.history[k] * (-cp.kt) - vt * cp.gt);
@@ -86,8 +99,8 @@ std::vector<Elaston> Simulation::elastons() const {
         e.normal[a] = high ? -1.0 : 1.0;
         e.branch[a] = high ? -dist : dist;
         const double vn = high ? s_.walls.velocity[w] - s_.v[i][a] : s_.v[i][a] - s_.walls.velocity[w];
-        e.normalForce = cp.kw * delta - cp.gn * vn;
-        e.energy = 0.5 * cp.kw * delta * delta;
+        e.normalForce = Law::elasticForce(cp.kw, delta) - cp.gn * vn;
+        e.energy = Law::storedEnergy(cp.kw, delta);
         out.push_back(e);
       }
     }
@@ -144,7 +157,9 @@ Observables Simulation::observables() const {
     } else {
       ++o.wallContacts;
     }
-    const double en = 0.5 * (c.b >= 0 ? impl_->cp.kn : impl_->cp.kw) * c.overlap * c.overlap;
+    const double en = detail::withContactLaw(impl_->cp.law, [&](auto law) {
+      return law.storedEnergy(c.b >= 0 ? impl_->cp.kn : impl_->cp.kw, c.overlap);
+    });
     eN += en;
     eT += c.energy - en;
   }

@@ -1,8 +1,9 @@
 #include "elaston/params.h"
 
+#include <string>
 
-#include "validate.h"
 #include "elaston/text/numbers.h"
+#include "validate.h"
 
 namespace elaston {
 
@@ -33,6 +34,14 @@ const char* relaxationName(Relaxation r) {
 }
 
 void Material::validate() const {
+  // Every law the engine runs has a case in detail::withContactLaw (engine/src/contact_laws.h); a law
+  // accepted here and missing there would be a run without forces.
+  if (law != ContactLawKind::Linear) {
+    const std::string value = contactLawName(law) == std::string("?")
+                                  ? text::format("%d (not a contact law)", static_cast<int>(law))
+                                  : std::string(contactLawName(law)) + " (not implemented yet)";
+    throw InvalidParameter("material.law = " + value + "; accepted: linear");
+  }
   requirePositive("material.kn", kn);
   requireNonNegative("material.gn", gn);
   requireRange("material.restitution", restitution, 0, Bound::Closed, 1, Bound::Closed);
@@ -100,10 +109,11 @@ void SimulationConfig::validate() const {
   // whole assembly falls, and no static equilibrium exists (a run would only reach its step limit).
   const Vec3& g = integration.gravity;
   if (walls.mode == WallMode::StressControlled && (g.x != 0 || g.y != 0 || g.z != 0)) {
-    throw InvalidParameter(text::format("integration.gravity = (%g, %g, %g)", g.x, g.y, g.z) +
-                           " with walls.mode = stress-controlled has no static equilibrium (each wall carries "
-                           "sigma x area, nothing carries the weight); accepted: gravity (0, 0, 0) with "
-                           "stress-controlled walls, any gravity with fixed walls or none");
+    throw InvalidParameter(
+        text::format("integration.gravity = (%g, %g, %g)", g.x, g.y, g.z) +
+        " with walls.mode = stress-controlled has no static equilibrium (each wall carries "
+        "sigma x area, nothing carries the weight); accepted: gravity (0, 0, 0) with "
+        "stress-controlled walls, any gravity with fixed walls or none");
   }
 }
 

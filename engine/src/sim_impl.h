@@ -3,6 +3,7 @@
 
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <vector>
 
 #include "elaston/simulation.h"
@@ -34,6 +35,38 @@ struct ChunkSums {
   detail::WallAccum wall;
 };
 
+// What the stages of one step (step.cpp) share: the step's constants, fixed when it begins, and the
+// sums one stage hands to the next.
+struct StepContext {
+  double dt = 0, h = 0;  // the step and its half
+  Relaxation method = Relaxation::Dashpot;
+  bool fric = false, books = false, walls = false, movingWalls = false, gravity = false;
+  bool plain = false;  // the common scene's hot path: frictionless, no gravity, no viscous or local damping
+  bool fire = false;   // FIRE or FIRE 2.0
+  Vec3 g;
+  double c = 0, lambda = 0;     // viscous coefficient, Cundall's lambda
+  std::vector<ChunkSums> sums;  // one per lane
+  KickBooks kb;                 // the energy books of the whole step
+  double maxDisp2 = 0, maxWallDisp = 0;
+  std::array<double, 6> wallPosBefore{};  // wall positions before the drift (the loads' work)
+  // FIRE's sums after the second kick, spheres (translation and rotation) and walls.
+  double power = 0, f2 = 0, v2 = 0, t2 = 0, w2 = 0, kinetic = 0;
+  double wallPower = 0, wallF2 = 0, wallV2 = 0, wallKinetic = 0;
+};
+
+// Damping of one degree of freedom (force f, velocity v, mass m) by the relaxation method.
+inline double dampingForce(Relaxation r, double f, double v, double m, double c, double lambda) {
+  switch (r) {
+    case Relaxation::Viscous:
+      return -c * m * v;
+    // Cundall: a_i *= 1 - lambda sign(F_i v_i), i.e. a force -lambda |F_i| sign(v_i) that always dissipates.
+    case Relaxation::Local:
+      return -lambda * std::abs(f) * (v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0));
+    default:
+      return 0.0;
+  }
+}
+
 }  // namespace detail
 
 struct Simulation::Impl {
@@ -55,5 +88,15 @@ struct Simulation::Impl {
   // the dashpots' limit (Simulation::dampingStepLimit). A larger fixed or automatic dt0 is kept as is.
   double dtGrowthLimit = 0;
 };
+
+// Runs task(k) for every lane k: inline for one lane, else through the executor.
+template <class F>
+void Simulation::lanes_(F&& task) {
+  Executor* ex = exec_ ? exec_ : &serial_;
+  if (impl_->lanes == 1)
+    task(0);
+  else
+    ex->run(impl_->lanes, task);
+}
 
 }  // namespace elaston

@@ -29,6 +29,7 @@ elaston_engine_test(test_hard_cases)
 elaston_engine_test(test_validation)
 elaston_engine_test(test_friction)
 elaston_engine_test(test_observables)
+elaston_engine_test(test_contact_law)
 # White-box: the pair kernels against the contact law (need the engine's private header forces.h). Their
 # references are compiled with the engine's floating-point flags (no fused multiply-add), so that a
 # bit-for-bit comparison compares the law and not the compiler's contractions.

@@ -12,6 +12,17 @@ namespace elaston {
 /// The contact laws the engine knows. Linear: the letter's spring-dashpot law F = Kn delta - Gn v_n.
 enum class ContactLawKind { Linear, Hertz };
 
+/// The law's name as configurations spell it ("linear", "hertz"); "?" for a value outside the enum.
+inline const char* contactLawName(ContactLawKind k) {
+  switch (k) {
+    case ContactLawKind::Linear:
+      return "linear";
+    case ContactLawKind::Hertz:
+      return "hertz";
+  }
+  return "?";
+}
+
 struct EnergyForceRelation {
   ContactLawKind kind = ContactLawKind::Linear;
   double stiffness = 1.0;  ///< Kn of the linear law (force / length), k_H of Hertz (force / length^1.5)

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "elaston/contact_law.h"
 #include "elaston/types.h"
 
 namespace elaston {
@@ -13,6 +14,8 @@ namespace elaston {
 /// Contact law: F = Kn delta - Gn v_n along the normal (unclamped, as in the letter and LAMMPS
 /// gran/hooke), plus, when mu > 0, a tangential spring Kt xi with Coulomb limit mu |Fn|.
 struct Material {
+  /// The normal contact law, chosen once for a run; only Linear is implemented (Hertz is refused).
+  ContactLawKind law = ContactLawKind::Linear;
   double kn = 1e4;   ///< normal stiffness, (0, inf)
   double gn = 16.0;  ///< absolute normal dashpot (force per velocity), [0, inf); ignored when restitution > 0
   double restitution = 0;  ///< if in (0, 1]: derive gn for this sphere-sphere restitution (equal spheres)

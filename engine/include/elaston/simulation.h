@@ -1,8 +1,11 @@
-// The DEM of the true triaxial test: spheres, six walls, linear spring-dashpot contacts.
+// The DEM of the true triaxial test: spheres, six walls, contacts under a normal law chosen for the
+// run (material.law; the linear spring-dashpot law today).
 //
-// A step is staged: (1) half kick + drift, (2) neighbour rebuild when some sphere moved more than half
-// the skin, (3) contact forces (the hot loop, split into fixed lanes), (4) wall forces and loads,
-// (5) second half kick with the relaxation method, (6) FIRE update. Each stage is timed into Profile.
+// A step is staged (engine/src/step.cpp, each stage a function): kickDrift (spheres: first half kick
+// with f(t), drift), kickDriftWalls, the loads' work over the drift, rebuildNeighboursIfNeeded (when
+// a sphere may have moved past half the skin), contactForces (the hot loop, split into fixed lanes),
+// secondKick (lane buffers, wall contacts and the second half kick with the relaxation method's
+// damping), kickWalls, books (the energy ledger), fireUpdate (FIRE). Profile times them in five groups.
 #pragma once
 
 #include <functional>
@@ -11,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "elaston/contact_law.h"
 #include "elaston/executor.h"
 #include "elaston/observables.h"
 #include "elaston/params.h"
@@ -21,6 +25,7 @@ namespace elaston {
 namespace detail {
 struct ChunkSums;
 struct KickBooks;
+struct StepContext;
 }  // namespace detail
 
 /// Immutable picture of the simulation for a viewer: cheap to take between steps, safe to hand to
@@ -89,6 +94,9 @@ class Simulation {
   std::int64_t sphereCount() const { return static_cast<std::int64_t>(s_.x.size()); }
   bool frictional() const { return s_.config.material.mu > 0; }
   const Profile& profile() const { return profile_; }
+  /// The energy-force relation of the run's contact law (linear: stiffness = material.kn, as live
+  /// changes by setKn leave it): what the statistics use to go between a contact's force and energy.
+  EnergyForceRelation energyForceRelation() const;
   /// A 64-bit hash of positions, velocities, walls and time (determinism tests).
   std::uint64_t stateHash() const;
 
@@ -108,7 +116,17 @@ class Simulation {
 
  private:
   struct Impl;
+  // One step and its stages, in order (step.cpp; the walls' in walls.cpp, FIRE's in fire.cpp).
   void stepOnce();
+  detail::StepContext beginStep_();
+  void kickDrift_(detail::StepContext& sc);
+  void kickDriftWalls_(detail::StepContext& sc);
+  void bookLoadWork_(const detail::StepContext& sc);
+  void rebuildNeighboursIfNeeded_(const detail::StepContext& sc);
+  void contactForces_(const detail::StepContext& sc);
+  void secondKick_(detail::StepContext& sc);
+  void kickWalls_(detail::StepContext& sc);
+  void fireUpdate_(const detail::StepContext& sc);
   std::optional<std::string> checkHealth(const Observables& o) const;
   double currentAppliedStress(int axis, double t) const;
   void restoreDerived_();
@@ -118,6 +136,10 @@ class Simulation {
   double wallLoad_(int w, double t) const;
   double faceArea_(int axis) const;
   double elasticEnergy_() const;
+  template <class Law>
+  double elasticEnergyOf_(Law) const;
+  template <class Law>
+  std::vector<Elaston> elastonsOf_(Law) const;
   RunResult relaxTo_(const Tolerances& tol, const std::function<bool(const Observables&)>& progress);
   double meanRadius_() const;
   void deriveFromState_();
@@ -128,8 +150,6 @@ class Simulation {
   void reduceChunk_(std::int32_t i0, std::int32_t i1, detail::ChunkSums& cs);
   void wallHalfKick_(double h, detail::KickBooks& kb);
   void book_(const detail::KickBooks& kb);
-  void fireUpdate_(double power, double f2, double v2, double t2s, double w2, double wallF2, double wallV2,
-                   double keBefore);
   void fire2StepBack_(double by);
 
   State s_;
