@@ -20,6 +20,7 @@ endfunction()
 
 elaston_stats_test(test_polylog)
 elaston_stats_test(test_distributions)
+elaston_stats_test(test_fitted_law)
 elaston_stats_test(test_sampling)
 elaston_stats_test(test_be_likelihood)
 # White-box test of an internal header.
