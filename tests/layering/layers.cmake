@@ -52,6 +52,10 @@ set(FORBID_stats QT_ANY VTK_ANY HDF5_ANY)
 set(FORBID_parallel QT_WIDGETS QT_CHARTS VTK_ANY HDF5_ANY)
 set(FORBID_statefile QT_WIDGETS QT_CHARTS VTK_ANY)
 set(FORBID_pipeline QT_WIDGETS QT_CHARTS VTK_ANY HDF5_ANY)
+# HDF5 is the state file's alone (pipeline/statefile): the layers above read state files through it.
+foreach(u charts view3d window program demo)
+  set(FORBID_${u} HDF5_ANY)
+endforeach()
 
 # The build's targets and the unit each belongs to. GUI_ONLY targets exist only with ELASTON_GUI;
 # BUILD_SETTINGS carry compile flags only and may be linked by any target.
@@ -81,6 +85,9 @@ set(LINK_FORBID_stats LINK_QT_ANY LINK_VTK_ANY LINK_HDF5_ANY)
 set(LINK_FORBID_parallel LINK_QT_WIDGETS LINK_VTK_ANY LINK_HDF5_ANY)
 set(LINK_FORBID_statefile LINK_QT_WIDGETS LINK_VTK_ANY)
 set(LINK_FORBID_pipeline LINK_QT_WIDGETS LINK_VTK_ANY LINK_HDF5_ANY)
+foreach(u charts view3d window program demo)
+  set(LINK_FORBID_${u} LINK_HDF5_ANY)
+endforeach()
 
 set(ALL_UNITS "")
 foreach(layer IN LISTS LAYER_NAMES)
