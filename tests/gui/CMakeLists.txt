@@ -6,8 +6,7 @@ if(NOT TARGET elaston_window)
   return()
 endif()
 
-add_executable(test_workbench test_workbench.cpp test_workbench_run.cpp test_workbench_panels.cpp
-                              workbench_fixture.h gui_main.cpp)
+add_executable(test_workbench test_workbench.cpp test_workbench_run.cpp workbench_fixture.h gui_main.cpp)
 target_link_libraries(test_workbench PRIVATE elaston_window elaston_warnings Qt6::Test Qt6::Svg GTest::gtest)
 target_include_directories(test_workbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_workbench PRIVATE
@@ -18,6 +17,15 @@ set(tsan_env "TSAN_OPTIONS=ignore_noninstrumented_modules=1:suppressions=${CMAKE
 # of set_tests_properties, which shifts every property after LABELS (ENVIRONMENT and TIMEOUT were lost).
 add_test(NAME gui.workbench COMMAND test_workbench)
 set_tests_properties(gui.workbench PROPERTIES LABELS "gui;render" TIMEOUT 2400 ENVIRONMENT "${tsan_env}")
+# The window's sweep and `elaston run` write the same study (pipeline::Study behind both). Offscreen Qt, no
+# X server: the 3D image is off on both sides. Runs the binary (ELASTON_BIN), like the app tests.
+add_executable(test_study_window test_study_window.cpp)
+target_link_libraries(test_study_window PRIVATE elaston_window elaston_warnings GTest::gtest)
+target_include_directories(test_study_window PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
+target_compile_definitions(test_study_window PRIVATE ELASTON_BIN="$<TARGET_FILE:elaston>")
+add_dependencies(test_study_window elaston)
+add_test(NAME gui.study_window COMMAND test_study_window)
+set_tests_properties(gui.study_window PROPERTIES LABELS "gui" TIMEOUT 600 ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${tsan_env}")
 # Under AddressSanitizer, D-Bus (through Qt) and the GL driver (Mesa, unloaded at exit: "<unknown module>"
 # frames no suppression can name) leak about 1 KB at exit; leak checking is left to the tests that do not
 # render (as tests/view3d does). Every other ASan and UBSan check stays on.
