@@ -6,7 +6,8 @@ if(NOT TARGET elaston_window)
   return()
 endif()
 
-add_executable(test_workbench test_workbench.cpp test_workbench_run.cpp workbench_fixture.h gui_main.cpp)
+add_executable(test_workbench test_workbench.cpp test_workbench_run.cpp test_workbench_panels.cpp
+                              workbench_fixture.h gui_main.cpp)
 target_link_libraries(test_workbench PRIVATE elaston_window elaston_warnings Qt6::Test Qt6::Svg GTest::gtest)
 target_include_directories(test_workbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_workbench PRIVATE
