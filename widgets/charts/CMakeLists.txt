@@ -3,6 +3,9 @@
 add_library(elaston_charts STATIC
   chart_style.cpp
   figure_chart.cpp
+  figure_chart_axes.cpp
+  figure_chart_legend.cpp
+  figure_chart_items.cpp
   qtcharts_figure_renderer.cpp
   fit_curves.cpp
   histogram_chart.cpp
