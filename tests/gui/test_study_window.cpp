@@ -8,10 +8,15 @@
 #include <QApplication>
 #include <QEventLoop>
 #include <QTimer>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app_test_support.h"
@@ -122,6 +127,40 @@ TEST(StudyWindow, ReportWithoutTimesLeavesEverythingButTheClock) {
   std::string f = a;
   f.replace(f.find("60.5"), 4, "60.6");  // a fit after the table is not either
   EXPECT_NE(reportWithoutTimes(a), reportWithoutTimes(f));
+}
+
+// The window closing while its study is being finished (its figures wait for the GUI thread): the
+// runner's destructor tells the study's thread that no figure will be drawn and joins it, without a hang.
+TEST(StudyWindow, ClosingWhileTheStudyIsFinishedEndsItsThread) {
+  TempDir d("study_window_close");
+  std::atomic<bool> destroyed{false};
+  std::thread guard([&] {
+    for (int i = 0; i < 1200 && !destroyed.load(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (!destroyed.load()) {
+      std::fprintf(stderr, "the runner's destructor hung for 120 s\n");
+      std::abort();
+    }
+  });
+  auto runner = std::make_unique<window::SweepRunner>();
+  QEventLoop loop;
+  // The last sample done: the study's thread goes on to finish it, and asks for its first figure soon.
+  QObject::connect(runner.get(), &window::SweepRunner::progressed, &loop,
+                   [&](const pipeline::SweepProgress& p) {
+                     if (p.total > 0 && p.done == p.total) loop.quit();
+                   });
+  QTimer::singleShot(300000, &loop, &QEventLoop::quit);
+  ASSERT_TRUE(runner->start(windowExperiment(), d / "closing", 1));
+  loop.exec();
+  runner.reset();
+  destroyed.store(true);
+  guard.join();
+  // Whatever was written is complete: the samples are, and a resumed sweep finishes the study.
+  const auto out = runInWindow(windowExperiment(), d / "closing");
+  ASSERT_NE(out, nullptr);
+  const window::SweepSummary s = window::SweepRunner::summarise(*out);
+  EXPECT_TRUE(s.ok) << s.message.toStdString();
+  EXPECT_EQ(out->result.skipped, 2u);
 }
 
 int main(int argc, char** argv) {
