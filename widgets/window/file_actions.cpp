@@ -13,7 +13,6 @@
 #include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
-#include <cstdio>
 #include <exception>
 
 #include "charts/histogram_chart.h"
@@ -23,6 +22,7 @@
 #include "pipeline/outputs.h"
 #include "pipeline/sample_run.h"
 #include "pipeline/statefile/state_file.h"
+#include "pipeline/study.h"
 #include "window/control_panel.h"
 #include "window/fits_panel.h"
 #include "window/session_controller.h"
@@ -97,21 +97,14 @@ void FileActions::setLastDir(const QString& key, const QString& path) {
 
 QString FileActions::openSample(const QString& path) {
   try {
-    const std::string p = path.toStdString();
-    pipeline::LoadedState loaded = pipeline::readStateFile(p);
-    SessionSetup s;
-    s.experiment = pipeline::parseExperiment(loaded.meta.experimentJson, pipeline::Experiment{}, p);
-    s.task.id = loaded.meta.sampleId;
-    s.task.pressure = loaded.meta.pressure;
-    s.task.seed = loaded.meta.seed;
-    int pi = -1, si = -1;
-    if (std::sscanf(loaded.meta.sampleId.c_str(), "p%d_s%d", &pi, &si) == 2) {
-      s.task.pressureIndex = pi;
-      s.task.sampleIndex = si;
-    }
-    // The live Kn and tolerances are those of the state (the experiment's may predate a live change).
-    s.experiment.config.material.kn = loaded.state.config.material.kn;
-    auto sim = pipeline::simulationFromState(loaded.state);
+    pipeline::SavedSample saved = pipeline::readSavedSample(path.toStdString());
+    SessionSetup s{std::move(saved.experiment), saved.task};
+    // The state's own pressure and seed (a live change made before it was saved is the state's), and its
+    // live Kn (the experiment's may predate a live change).
+    s.task.pressure = saved.state.meta.pressure;
+    s.task.seed = saved.state.meta.seed;
+    s.experiment.config.material.kn = saved.state.state.config.material.kn;
+    auto sim = pipeline::simulationFromState(saved.state.state);
     p_.shown->setup = s;
     p_.controls->setSetup(s);
     p_.controller->adopt(s, std::move(sim));
