@@ -35,6 +35,7 @@ Contacts readContacts(const std::string& text, const std::string& origin, const 
         (blanks ? "; the columns seem separated by blanks: accepted comma-separated columns" : ""));
   }
   const double kn = o.kn;
+  const EnergyForceRelation relation = o.relation();
   const bool haveKn = std::isfinite(kn) && kn > 0;
   if (ce < 0 && !haveKn)
     throw PipelineError(origin +
@@ -94,7 +95,7 @@ Contacts readContacts(const std::string& text, const std::string& origin, const 
     }
     double force = F;
     if (cf < 0 && co >= 0 && haveKn) force = kn * d;
-    const double energy = ce >= 0 ? E : force * force / (2.0 * kn);
+    const double energy = ce >= 0 ? E : relation.energyFromForce(force);
     // A finite cell may still give a derived force or energy beyond a double (F = 1e200: F^2 overflows).
     if (!std::isfinite(energy) || (cf < 0 && co >= 0 && !std::isfinite(force))) {
       const int col = cf >= 0 ? cf : co;

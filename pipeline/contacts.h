@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "elaston/contact_law.h"
+
 namespace elaston::pipeline {
 
 /// The relative tolerance of the check E = 1/2 Kn overlap^2, made on every sphere-sphere row that has an
@@ -21,6 +23,9 @@ inline constexpr double kEnergyOverlapTolerance = 1e-3;
 struct ContactsOptions {
   double kn = std::nan("");   ///< Kn if given (> 0): the conversions and the energy check need it
   bool includeWalls = false;  ///< keep the rows with a negative id1 or id2 (contacts with a wall)
+  /// The file's contact law as --kn gives it: the linear one, E = F^2 / (2 Kn). (The overlap columns'
+  /// F = Kn overlap and E = 1/2 Kn overlap^2 are that law's too.)
+  EnergyForceRelation relation() const { return EnergyForceRelation{ContactLawKind::Linear, kn}; }
 };
 
 struct Contacts {

@@ -185,16 +185,20 @@ int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::o
   if (outDir.empty()) throw UsageError("elaston analyze: --out DIR is required (see elaston analyze --help)");
   refuseStudyDirectory(outDir, "elaston analyze");
   Contacts contacts = readContacts(readFile(input), input, co);
-  double kn = co.kn;
-  if (!std::isfinite(kn)) {
+  // --kn gives the file's contact law: the linear one of that stiffness.
+  ContactAnalysisOptions ao;
+  ao.relation = co.relation();
+  ao.bootstrapReplicas = static_cast<int>(boot);
+  ao.seed = 1;
+  if (!std::isfinite(co.kn)) {
     // Forces cannot be related to energies without Kn; fit the energies only.
     contacts.forces.clear();
-    kn = 1.0;
+    ao.relation = linearRelation(1.0);
     err << "note: no --kn: the force laws are fitted on F = sqrt(2 E) (Kn = 1); give --kn for forces in your "
            "units\n";
   }
-  const ContactAnalysis c = analyseContacts(std::move(contacts.energies), std::move(contacts.forces), kn,
-                                            static_cast<int>(boot), 1);
+  const ContactAnalysis c =
+      analyseContacts(statisticsContacts(contacts.energies, contacts.forces, ao.relation), ao);
   makeDirectories(outDir);
   writeFileAtomic(outDir + "/fits.csv",
                   fitsCsvHeader() + fitsCsvRows(std::nan(""), std::nan(""), c.fits, c.extras));

@@ -27,9 +27,16 @@ target_compile_definitions(test_study_window PRIVATE ELASTON_BIN="$<TARGET_FILE:
 add_dependencies(test_study_window elaston)
 add_test(NAME gui.study_window COMMAND test_study_window)
 set_tests_properties(gui.study_window PROPERTIES LABELS "gui" TIMEOUT 600 ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${tsan_env}")
+# A study's sample opened from its state.h5: its fits at once, equal to `elaston analyze`'s.
+add_executable(test_workbench_load test_workbench_load.cpp workbench_fixture.h gui_main.cpp)
+target_link_libraries(test_workbench_load PRIVATE elaston_window elaston_warnings Qt6::Test GTest::gtest)
+target_include_directories(test_workbench_load PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME gui.workbench_load COMMAND test_workbench_load)
+set_tests_properties(gui.workbench_load PROPERTIES LABELS "gui;render" TIMEOUT 600 ENVIRONMENT "${tsan_env}")
 # Under AddressSanitizer, D-Bus (through Qt) and the GL driver (Mesa, unloaded at exit: "<unknown module>"
 # frames no suppression can name) leak about 1 KB at exit; leak checking is left to the tests that do not
 # render (as tests/view3d does). Every other ASan and UBSan check stays on.
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  set_property(TEST gui.workbench_load APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   set_property(TEST gui.workbench APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()

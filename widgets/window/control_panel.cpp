@@ -16,6 +16,7 @@
 #include <limits>
 
 #include "elaston/sample.h"
+#include "elaston/text/numbers.h"
 
 namespace elaston::window {
 
@@ -168,6 +169,16 @@ bool TypedValueGuard::eventFilter(QObject* watched, QEvent* event) {
 // ------------------------------------------------------------------------------------------
 
 ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
+  // Which sample the window shows: a study's sample opened from its state.h5 keeps its own id and
+  // lattice seed, which the sample fields below (a base seed, sample 0 of its sweep) cannot show.
+  shownSample_ = new QLabel(this);
+  shownSample_->setObjectName("shownSample");
+  shownSample_->setWordWrap(true);
+  shownSample_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  shownSample_->setToolTip(
+      tr("The sample shown: its id (pressure and sample index in its sweep), its target "
+         "pressure and the seed of its lattice."));
+
   auto* live = new QGroupBox(tr("Live (applied to the running sample)"), this);
   auto* liveForm = new QFormLayout(live);
   liveForm->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
@@ -254,7 +265,7 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
   seed_->setToolTip(rangeTip(tr("Base seed of the thinning"), 1, std::numeric_limits<int>::max(),
                              tr("The lattice seed is that of sample 0 of a sweep with this seed, so the "
                                 "live sample equals sample p.._s00 of `elaston run`.")));
-  sampleForm->addRow(tr("Seed"), seed_);
+  sampleForm->addRow(tr("Base seed"), seed_);
 
   method_ = new QComboBox(sample);
   for (const auto& n : relaxationMethodNames()) method_->addItem(QString::fromStdString(n));
@@ -301,6 +312,7 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
   message_->setObjectName("panelMessage");
 
   auto* layout = new QVBoxLayout(this);
+  layout->addWidget(shownSample_);
   layout->addWidget(live);
   layout->addWidget(sample);
   layout->addWidget(run);
@@ -442,6 +454,14 @@ void ControlPanel::sampleEdited(QWidget* source) {
 
 void ControlPanel::updateDerived() {
   const auto& e = shown_.experiment;
+  const pipeline::SampleTask& t = shown_.task;
+  QString where;
+  if (t.pressureIndex >= 0 && t.sampleIndex >= 0)
+    where = tr(" (sample %1 of the sweep with base seed %2)").arg(t.sampleIndex).arg(e.sweep.seed);
+  shownSample_->setText(tr("Sample %1: p = %2, lattice seed %3%4")
+                            .arg(QString::fromStdString(t.id.empty() ? std::string("live") : t.id),
+                                 QString::fromStdString(text::shortest(t.pressure)), QString::number(t.seed),
+                                 where));
   int nx = 0, ny = 0, nz = 0;
   hcpDimensions(e.sample, nx, ny, nz);
   const long sites = static_cast<long>(nx) * ny * nz;

@@ -94,6 +94,8 @@ class ControlPanel : public QWidget {
   QCheckBox* frictionBox() const { return friction_; }
   QDoubleSpinBox* muBox() const { return mu_; }
   QSpinBox* stepSizeBox() const { return stepSize_; }
+  /// The line naming the sample shown: its id, pressure and own lattice seed.
+  QLabel* sampleLabel() const { return shownSample_; }
 
  signals:
   /// A live parameter was changed to a value the experiment accepts.
@@ -118,7 +120,7 @@ class ControlPanel : public QWidget {
   QSpinBox *seed_, *stepSize_;
   QComboBox* method_;
   QCheckBox* friction_;
-  QLabel *derived_, *message_;
+  QLabel *derived_, *message_, *shownSample_;
   QTimer* rebuildTimer_;
 };
 

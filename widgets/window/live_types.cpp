@@ -24,78 +24,58 @@ pipeline::SampleTask liveTask(const pipeline::Experiment& e, double pressure) {
   return t;
 }
 
-LiveFits computeLiveFits(const Snapshot& snapshot, double kn, std::uint64_t generation) {
+LiveFits computeLiveFits(const LiveFrame& frame) {
   const auto start = std::chrono::steady_clock::now();
   LiveFits f;
-  f.generation = generation;
-  f.step = snapshot.observables.step;
-  f.kn = kn;
-  std::vector<double> energies, forces, e, F;
-  pipeline::contactStatistics(snapshot.elastons, energies, forces);
-  e.reserve(energies.size());
-  F.reserve(forces.size());
-  for (std::size_t i = 0; i < energies.size(); ++i) {
-    if (energies[i] > 0) e.push_back(energies[i]);
-    if (forces[i] > 0) F.push_back(forces[i]);
-  }
-  f.contacts = e.size();
+  f.generation = frame.status.generation;
+  f.step = frame.snapshot ? frame.snapshot->observables.step : frame.status.step;
+  f.kn = frame.relation.stiffness;
   auto seconds = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  if (e.size() < stats::kMinMlSamples || F.size() < stats::kMinMlSamples) {
-    f.message = std::to_string(e.size()) + " loaded sphere-sphere contacts: at least " +
+  if (!frame.snapshot) {
+    f.message = "no sample";
+    return f;
+  }
+  const pipeline::StatisticsContacts contacts =
+      pipeline::snapshotContacts(*frame.snapshot, frame.wallLayer, frame.relation);
+  f.contacts = contacts.energies.size();
+  if (f.contacts < stats::kMinMlSamples) {
+    f.message = std::to_string(f.contacts) + " loaded sphere-sphere contacts: at least " +
                 std::to_string(stats::kMinMlSamples) + " are needed for the fits";
     f.seconds = seconds();
     return f;
   }
-  std::string problems;
-  auto note = [&](const std::string& what, const std::exception& ex) {
-    problems += (problems.empty() ? "" : "; ") + what + ": " + ex.what();
-  };
+  pipeline::ContactAnalysisOptions o;
+  o.relation = frame.relation;
+  o.bootstrapReplicas = 0;  // the live fits follow a moving sample: no bootstrap
+  o.histograms = true;
   try {
-    f.energyLinear = stats::Histogram::fromData(e);
-    stats::HistogramOptions lg;
-    lg.scale = stats::BinScale::Logarithmic;
-    f.energyLog = stats::Histogram::fromData(e, lg);
-    f.forceLinear = stats::Histogram::fromData(F);
-    f.forceLog = stats::Histogram::fromData(F, lg);
+    f.analysis = pipeline::analyseContacts(contacts, o);
   } catch (const std::exception& ex) {
-    note("histograms", ex);
+    f.message = ex.what();
+    f.seconds = seconds();
+    return f;
   }
-  try {
-    f.energyModels = stats::compareModels(e);
-    f.ok = true;
-  } catch (const std::exception& ex) {
-    note("energy laws", ex);
-  }
-  if (f.energyLinear) {
-    try {
-      f.energyBeHist = stats::fitHistogram(*f.energyLinear, stats::ModelKind::BoseEinstein);
-      f.energyMbHist = stats::fitHistogram(*f.energyLinear, stats::ModelKind::MaxwellBoltzmann);
-    } catch (const std::exception& ex) {
-      note("energy histogram fits", ex);
-    }
-  }
-  if (f.forceLinear) {
-    try {
-      stats::HistogramFitOptions o;
-      o.variable = stats::FitVariable::Force;
-      o.kn = kn;
-      f.forceBeHist = stats::fitHistogram(*f.forceLinear, stats::ModelKind::BoseEinstein, o);
-      f.forceMbHist = stats::fitHistogram(*f.forceLinear, stats::ModelKind::MaxwellBoltzmann, o);
-    } catch (const std::exception& ex) {
-      note("force histogram fits", ex);
-    }
-  }
-  try {
-    stats::ForceLawOptions o;
-    o.kn = kn;
-    f.forceLaws = stats::compareForceLaws(forces, o);
-    f.forceLawsOk = f.forceLaws.ok;
-    if (!f.forceLawsOk) f.forceLawMessage = "no force law could be fitted";
-  } catch (const std::exception& ex) {
-    f.forceLawMessage = ex.what();
-  }
+  const pipeline::ContactAnalysis& a = f.analysis;
+  const pipeline::ContactHistograms& h = a.histograms;
+  f.energyLinear = h.energyLinear;
+  f.energyLog = h.energyLog;
+  f.forceLinear = h.forceLinear;
+  f.forceLog = h.forceLog;
+  f.energyModels = a.fits.ml;
+  f.ok = a.fits.ok;
+  f.energyBeHist = h.energyBe;
+  f.energyMbHist = h.energyMb;
+  f.forceBeHist = a.fits.letterBe.forceFit;
+  f.forceMbHist = a.fits.letterMb.forceFit;
+  f.forceLaws = a.extras.forceLaws;
+  f.forceLawsOk = f.forceLaws.ok;
+  f.forceLawMessage = !a.extras.forceLawMessage.empty() ? a.extras.forceLawMessage
+                      : f.forceLawsOk                   ? std::string()
+                                                        : std::string("no force law could be fitted");
+  std::string problems = h.message;
+  if (!f.ok) problems = a.fits.message + (problems.empty() ? "" : "; " + problems);
   f.message = problems;
   f.seconds = seconds();
   return f;

@@ -10,11 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "elaston/contact_law.h"
 #include "elaston/simulation.h"
 #include "elaston/stats/force_law_comparison.h"
 #include "elaston/stats/histogram.h"
 #include "elaston/stats/histogram_fit.h"
 #include "elaston/stats/model_comparison.h"
+#include "pipeline/analysis.h"
 #include "pipeline/experiment.h"
 #include "pipeline/sample_run.h"
 
@@ -57,29 +59,37 @@ struct LiveFrame {
   std::shared_ptr<const Snapshot> snapshot;
   LiveStatus status;
   std::string sampleId;
+  /// How the sample's statistics take its contacts: the run's energy-force relation and the wall layer
+  /// (a length: statistics.wallLayer diameters) left out, as the experiment says.
+  EnergyForceRelation relation;
+  double wallLayer = 0;
 };
 
-/// The live statistics of one frame (computed off the GUI thread).
+/// The live statistics of one frame (computed off the GUI thread): the pipeline's analysis of the
+/// snapshot's contacts (pipeline::analyseContacts, as `elaston analyze` and a study's pressure), without
+/// the bootstrap, with the histograms the charts draw.
 struct LiveFits {
   std::uint64_t generation = 0;
   std::int64_t step = 0;
   double kn = 0;
-  std::size_t contacts = 0;  ///< sphere-sphere contacts with E > 0 (the statistics)
-  bool ok = false;           ///< at least the energy comparison ran
+  std::size_t contacts = 0;  ///< the statistics' contacts (sphere-sphere, E > 0, outside the wall layer)
+  bool ok = false;           ///< the energy laws were fitted (BE by maximum likelihood at least)
   std::string message;       ///< why not, or what part failed
   double seconds = 0;        ///< time the fits took
 
+  pipeline::ContactAnalysis analysis;  ///< the whole result; the fields below are parts of it
+
   std::optional<stats::Histogram> energyLinear, energyLog, forceLinear, forceLog;
   stats::ModelComparison energyModels;             ///< BE, MB, gamma by ML on the energies
-  stats::HistogramFit energyBeHist, energyMbHist;  ///< the letter's fits of the energy histogram (R²)
+  stats::HistogramFit energyBeHist, energyMbHist;  ///< the energy histogram fitted (R²)
   stats::HistogramFit forceBeHist, forceMbHist;    ///< the letter's fits of the force histogram
   bool forceLawsOk = false;
   stats::ForceLawComparison forceLaws;
   std::string forceLawMessage;
 };
 
-/// Computes the live statistics of a snapshot's sphere-sphere contacts (kn for the force laws).
-LiveFits computeLiveFits(const Snapshot& snapshot, double kn, std::uint64_t generation);
+/// The live statistics of a frame's snapshot: its contacts as the frame says (relation, wall layer).
+LiveFits computeLiveFits(const LiveFrame& frame);
 
 /// A copy of the simulation's state with its metadata, ready for writeStateFile.
 struct SavedState {

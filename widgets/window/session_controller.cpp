@@ -298,6 +298,10 @@ void SessionWorker::publish() {
   s.elasticEnergy = o.energy.elastic();
   s.stateHash = sim.stateHash();
   f->sampleId = setup_.task.id;
+  // The statistics take the contacts as a study of this experiment does: the engine's contact law, the
+  // experiment's wall layer.
+  f->relation = sim.energyForceRelation();
+  f->wallLayer = setup_.experiment.statistics.wallLayer * setup_.experiment.sample.diameter;
   std::shared_ptr<const LiveFrame> frame = std::move(f);
   if (shared_->fitInput.put(frame)) emit fitRequested();
   if (shared_->frames.put(std::move(frame))) emit frameMail();
@@ -323,8 +327,7 @@ void FitWorker::process() {
   }
   const std::shared_ptr<const LiveFrame> frame = std::move(pending_);
   pending_.reset();
-  auto fits = std::make_shared<LiveFits>(
-      computeLiveFits(*frame->snapshot, frame->status.kn, frame->status.generation));
+  auto fits = std::make_shared<LiveFits>(computeLiveFits(*frame));
   last_ = Clock::now();
   if (shared_->fits.put(std::move(fits))) emit fitsMail();
 }
