@@ -13,6 +13,8 @@ find_package(X11 REQUIRED)
 add_library(elaston_view3d STATIC
   src/force_network.cpp
   src/scene.cpp
+  src/scene_chains.cpp
+  src/scene_camera.cpp
   src/offscreen.cpp
   src/render_png.cpp
   src/display.cpp
