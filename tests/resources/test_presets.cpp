@@ -3,7 +3,9 @@
 // experiment.json (toJson of the preset), captured before the move. Keys added since keep their defaults.
 #include <gtest/gtest.h>
 
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QString>
@@ -98,4 +100,23 @@ TEST(Presets, AnUnknownNameIsRefusedWithTheAcceptedOnes) {
     EXPECT_NE(std::string(e.what()).find("unknown preset 'paperr': accepted paper, quick"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(Presets, EveryFileOfResourcesPresetsIsCompiledInAsItIs) {
+  // A file added to resources/presets/ but not to presets.qrc would never be a preset, and one left in
+  // the .qrc after its file went would be a preset nobody can edit: the names match the folder's files,
+  // and each compiled-in copy is its file byte for byte.
+  const QDir dir(QStringLiteral(ELASTON_PRESETS_SOURCE_DIR));
+  ASSERT_TRUE(dir.exists()) << ELASTON_PRESETS_SOURCE_DIR;
+  std::set<std::string> files;
+  for (const QString& file : dir.entryList({QStringLiteral("*.json")}, QDir::Files)) {
+    const std::string name = QFileInfo(file).completeBaseName().toStdString();
+    files.insert(name);
+    QFile source(dir.filePath(file)), compiled(QString::fromStdString(":/presets/" + name + ".json"));
+    ASSERT_TRUE(source.open(QIODevice::ReadOnly)) << name;
+    ASSERT_TRUE(compiled.open(QIODevice::ReadOnly)) << name << " is not in resources/presets.qrc";
+    EXPECT_EQ(compiled.readAll(), source.readAll()) << name;
+  }
+  const auto names = presetNames();
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()), files);
 }
