@@ -239,15 +239,9 @@ void FileActions::saveAction(bool askPath) {
 }
 
 void FileActions::exportChartsDialog() {
-  const QString dir =
-      QFileDialog::getExistingDirectory(p_.window, tr("Export charts into folder"), lastDir("exports"));
-  if (dir.isEmpty()) return;
-  setLastDir("exports", dir);
-  const QString err = exportCharts(dir);
-  if (!err.isEmpty())
-    QMessageBox::warning(p_.window, tr("Export charts"), err);
-  else
-    tell(tr("Charts written to %1").arg(dir), 5000);
+  exportIntoFolder(
+      tr("Export charts"), tr("Export charts into folder"),
+      [this](const QString& dir) { return exportCharts(dir); }, tr("Charts written to %1"));
 }
 
 void FileActions::exportViewDialog() {
@@ -279,55 +273,49 @@ void FileActions::exportViewDialog() {
   if (dlg.exec() != QDialog::Accepted) return;
   p_.settings->setValue("export/viewWidth", w->value());
   p_.settings->setValue("export/viewHeight", h->value());
-  QString path = QFileDialog::getSaveFileName(
-      p_.window, tr("Export 3D view"), lastDir("exports") + "/force_network.png", tr("PNG image (*.png)"));
-  if (path.isEmpty()) return;
-  if (QFileInfo(path).suffix().isEmpty()) path += ".png";
-  setLastDir("exports", path);
-  const QString err = exportViewImage(path, w->value(), h->value());
-  if (!err.isEmpty())
-    QMessageBox::warning(p_.window, tr("Export 3D view"), err);
-  else
-    tell(tr("Wrote %1").arg(path), 5000);
+  const int width = w->value(), height = h->value();
+  exportFile(tr("Export 3D view"), QStringLiteral("force_network.png"), tr("PNG image (*.png)"),
+             [this, width, height](const QString& path) { return exportViewImage(path, width, height); });
 }
 
 void FileActions::exportElastonsDialog() {
-  QString path = QFileDialog::getSaveFileName(p_.window, tr("Export elastons"),
-                                              lastDir("exports") + "/elastons.csv", tr("CSV (*.csv)"));
-  if (path.isEmpty()) return;
-  if (QFileInfo(path).suffix().isEmpty()) path += ".csv";
-  setLastDir("exports", path);
-  const QString err = exportElastonsCsv(path);
-  if (!err.isEmpty())
-    QMessageBox::warning(p_.window, tr("Export elastons"), err);
-  else
-    tell(tr("Wrote %1").arg(path), 5000);
+  exportFile(tr("Export elastons"), QStringLiteral("elastons.csv"), tr("CSV (*.csv)"),
+             [this](const QString& path) { return exportElastonsCsv(path); });
 }
 
 void FileActions::exportNetworkDialog() {
-  QString path =
-      QFileDialog::getSaveFileName(p_.window, tr("Export the contact network"),
-                                   lastDir("exports") + "/network.vtkhdf", tr("VTKHDF (*.vtkhdf *.hdf)"));
-  if (path.isEmpty()) return;
-  if (QFileInfo(path).suffix().isEmpty()) path += ".vtkhdf";
-  setLastDir("exports", path);
-  const QString err = exportNetwork(path);
-  if (!err.isEmpty())
-    QMessageBox::warning(p_.window, tr("Export the contact network"), err);
-  else
-    tell(tr("Wrote %1").arg(path), 5000);
+  exportFile(tr("Export the contact network"), QStringLiteral("network.vtkhdf"),
+             tr("VTKHDF (*.vtkhdf *.hdf)"), [this](const QString& path) { return exportNetwork(path); });
 }
 
 void FileActions::exportHistogramsDialog() {
-  const QString dir =
-      QFileDialog::getExistingDirectory(p_.window, tr("Export histograms into folder"), lastDir("exports"));
+  exportIntoFolder(
+      tr("Export histograms"), tr("Export histograms into folder"),
+      [this](const QString& dir) { return exportHistogramsCsv(dir); }, tr("Histograms written to %1"));
+}
+
+void FileActions::exportFile(const QString& title, const QString& file, const QString& filter,
+                             const std::function<QString(const QString&)>& write) {
+  QString path = QFileDialog::getSaveFileName(p_.window, title, lastDir("exports") + "/" + file, filter);
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += "." + QFileInfo(file).suffix();
+  setLastDir("exports", path);
+  report(title, write(path), tr("Wrote %1").arg(path));
+}
+
+void FileActions::exportIntoFolder(const QString& title, const QString& ask,
+                                   const std::function<QString(const QString&)>& write, const QString& done) {
+  const QString dir = QFileDialog::getExistingDirectory(p_.window, ask, lastDir("exports"));
   if (dir.isEmpty()) return;
   setLastDir("exports", dir);
-  const QString err = exportHistogramsCsv(dir);
-  if (!err.isEmpty())
-    QMessageBox::warning(p_.window, tr("Export histograms"), err);
+  report(title, write(dir), done.arg(dir));
+}
+
+void FileActions::report(const QString& title, const QString& error, const QString& done) {
+  if (!error.isEmpty())
+    QMessageBox::warning(p_.window, title, error);
   else
-    tell(tr("Histograms written to %1").arg(dir), 5000);
+    tell(done, 5000);
 }
 
 }  // namespace elaston::window

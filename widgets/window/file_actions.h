@@ -5,6 +5,7 @@
 
 #include <QObject>
 #include <QString>
+#include <functional>
 #include <memory>
 
 #include "window/live_types.h"
@@ -83,6 +84,15 @@ class FileActions : public QObject {
   QString lastDir(const QString& key) const;
   void setLastDir(const QString& key, const QString& path);
   void tell(const QString& message, int ms);
+  /// Asks where to write one file (`file` in the last export folder; its suffix added when none was
+  /// typed), writes it with `write` (an error message, empty on success) and tells how it went.
+  void exportFile(const QString& title, const QString& file, const QString& filter,
+                  const std::function<QString(const QString&)>& write);
+  /// The same for files written into a folder; `done` names it as %1.
+  void exportIntoFolder(const QString& title, const QString& ask,
+                        const std::function<QString(const QString&)>& write, const QString& done);
+  /// A failure in a message box titled `title`, else `done` in the status bar.
+  void report(const QString& title, const QString& error, const QString& done);
 
   Parts p_;
   QString currentPath_, pendingSavePath_;

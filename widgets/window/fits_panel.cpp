@@ -22,6 +22,26 @@ namespace elaston::window {
 
 using charts::AxisMode;
 
+namespace {
+
+// A group of fitted laws: its table over the summary under it.
+QGroupBox* lawGroup(const QString& title, charts::FitTable** table, QLabel** summary) {
+  auto* group = new QGroupBox(title);
+  auto* layout = new QVBoxLayout(group);
+  *table = new charts::FitTable;
+  // Parameters in full (with errors and bound remarks), wrapped so that every column stays in view; the
+  // table scrolls sideways only when the panel is narrower than its numbers.
+  (*table)->setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
+  *summary = new QLabel;
+  (*summary)->setWordWrap(true);
+  (*summary)->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  layout->addWidget(*table, 1);
+  layout->addWidget(*summary);
+  return group;
+}
+
+}  // namespace
+
 FitsPanel::FitsPanel(HeavyPacer* pacer, QObject* parent) : QObject(parent), pacer_(pacer) {
   chartSplitter_ = new QSplitter(Qt::Vertical);
   energyChart_ = new charts::HistogramChart;
@@ -36,29 +56,11 @@ FitsPanel::FitsPanel(HeavyPacer* pacer, QObject* parent) : QObject(parent), pace
   auto* fl = new QVBoxLayout(fits);
   // Short titles: a group box is at least as wide as its title, and the window's minimum width is the sum
   // of its panels' (the R² column's header tooltip says where R² comes from).
-  auto* eg = new QGroupBox(tr("Energy laws: maximum likelihood on E"));
+  auto* eg = lawGroup(tr("Energy laws: maximum likelihood on E"), &energyTable_, &fitSummary_);
   eg->setToolTip(
       tr("Unbinned maximum likelihood on the elaston energies; R² is that of the letter's "
          "least-squares fit to the histogram."));
-  auto* el = new QVBoxLayout(eg);
-  energyTable_ = new charts::FitTable;
-  // Parameters in full (with errors and bound remarks), wrapped so that every column stays in view; the
-  // table scrolls sideways only when the panel is narrower than its numbers.
-  energyTable_->setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
-  fitSummary_ = new QLabel;
-  fitSummary_->setWordWrap(true);
-  fitSummary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  el->addWidget(energyTable_, 1);
-  el->addWidget(fitSummary_);
-  auto* fg = new QGroupBox(tr("Force laws: maximum likelihood on f = F / ⟨F⟩"));
-  auto* fgl = new QVBoxLayout(fg);
-  forceTable_ = new charts::FitTable;
-  forceTable_->setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
-  forceSummary_ = new QLabel;
-  forceSummary_->setWordWrap(true);
-  forceSummary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  fgl->addWidget(forceTable_, 1);
-  fgl->addWidget(forceSummary_);
+  auto* fg = lawGroup(tr("Force laws: maximum likelihood on f = F / ⟨F⟩"), &forceTable_, &forceSummary_);
   fl->addWidget(eg, 2);
   fl->addWidget(fg, 3);
   // The tables ask for the height of all their rows; on a short screen the tab scrolls as a whole
