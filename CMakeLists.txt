@@ -34,7 +34,8 @@ add_library(elaston_warnings INTERFACE)
 target_compile_options(elaston_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                   -Wno-sign-conversion $<$<BOOL:${ELASTON_WERROR}>:-Werror>)
 
-# -fno-math-errno keeps sqrt inline in the force loop (physics.md); it changes no result.
+# -fno-math-errno keeps sqrt inline in the force loop (no errno path: the loop only takes roots of squared
+# distances); it changes no result.
 # -ffp-contract=off: no fused multiply-add, so -march flags do not change the trajectory.
 add_library(elaston_fastmath INTERFACE)
 target_compile_options(elaston_fastmath INTERFACE -fno-math-errno -ffp-contract=off)
@@ -55,7 +56,7 @@ endif()
 add_subdirectory(stats)
 if(NOT ELASTON_STATS_ONLY)
   # Qt6 (Core for the pipeline; Widgets, Charts, Svg for the figures; OpenGL, OpenGLWidgets for the 3D view),
-  # HDF5 before VTK (platform.md: otherwise HDF5::HDF5 lacks the C++ library).
+  # HDF5 before VTK: found after it, the HDF5::HDF5 target lacks the C++ library.
   set(elaston_qt_components Core Gui Widgets Charts Svg Test)
   if(ELASTON_GUI)
     list(APPEND elaston_qt_components OpenGL OpenGLWidgets)

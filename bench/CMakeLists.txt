@@ -1,4 +1,5 @@
-# Benchmarks print their figures; they are never timed unit tests (DEVELOPERS.md).
+# Benchmarks print their figures: speed targets are judged here, never by timed unit tests (a loaded
+# machine would fail them).
 if(NOT ELASTON_STATS_ONLY)
   add_subdirectory(engine)
   foreach(dir pipeline view3d gui peers)

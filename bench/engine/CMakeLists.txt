@@ -1,7 +1,8 @@
 # Timed headless benchmark of the engine (prints its figures; never a pass/fail on time).
 add_executable(bench_engine bench_engine.cpp)
 target_link_libraries(bench_engine PRIVATE elaston_engine elaston_parallel elaston_warnings)
-# Where the steps of a low-pressure relaxation go, and whether its states are minima (issue 2).
+# Where the steps of a low-pressure relaxation go, and whether its states are minima (the target: 1000
+# spheres at static equilibrium within 1 s down to p R / Kn = 1e-5; docs/performance.md).
 add_executable(bench_low_pressure bench_low_pressure.cpp)
 target_link_libraries(bench_low_pressure PRIVATE elaston_engine elaston_warnings)
 if(ELASTON_BUILD_TESTS)

@@ -1,4 +1,5 @@
-// Where the steps go at low pressure (issue 2's 1 s target at p R / Kn = 1e-5), printed, never judged.
+// Where the steps go at low pressure (the target: 1000 spheres at static equilibrium within 1 s at
+// p R / Kn = 1e-5; docs/performance.md), printed, never judged.
 //
 //   bench_low_pressure [--pressure 1e-5] [--seeds 2] [--smoke]
 //

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Does any FIRE or wall parameter shorten the low-pressure relaxation (issue 2)? Runs the same lattices
+# Does any FIRE or wall parameter shorten the low-pressure relaxation (the target: 1 s at p R / Kn = 1e-5,
+# docs/performance.md)? Runs the same lattices
 # (the paper preset: thinned HCP, L = 10, keep 0.8, ~1060 spheres, frictionless, dtFactor 0.1) straight to one pressure
 # with one parameter changed at a time, through `elaston run --set`, and prints the steps, seconds and
 # final state of each variant beside the defaults. Steps are deterministic; seconds are noisy.

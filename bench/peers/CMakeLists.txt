@@ -1,4 +1,4 @@
-# Peer comparison (issue 6): the workbench against LAMMPS on the same scene. See bench/peers/README.md.
+# Peer comparison: the workbench against LAMMPS on the same scene. See bench/peers/README.md.
 add_executable(peers_export peers_export.cpp)
 target_link_libraries(peers_export PRIVATE elaston_engine elaston_warnings)
 

@@ -1,4 +1,4 @@
-// peers_compare: the analysis side of the peer comparison (issue 6, bench/peers/README.md).
+// peers_compare: the analysis side of the peer comparison (bench/peers/README.md).
 //
 //   peers_compare import-lammps --pairs PAIRS.dump --spheres SPHERES.dump --kn KN --out CONTACTS.csv
 //       LAMMPS's final contacts -> the `elaston analyze` contact format (id1,id2,overlap,force,energy;

@@ -1,4 +1,4 @@
-// peers_export: the workbench side of the peer comparison (issue 6, bench/peers/README.md).
+// peers_export: the workbench side of the peer comparison (bench/peers/README.md).
 //
 //   peers_export scene --edge L --seed S --pr P --out DIR [--keep 0.8] [--method dashpot] [--max-steps N]
 //                      [--kinetic-ratio T] [--no-relax]
@@ -18,7 +18,7 @@
 //       dashpots, stress-controlled walls, checks every 50 steps) from that packing on one thread, with
 //       and without the exact energy books. Writes DIR/workbench_throughput.json.
 //
-// Pressure: P = p R / Kn (R = 0.5 d), the applied stress is P Kn / R. The scene (physics.md): d = 1,
+// Pressure: P = p R / Kn (R = 0.5 d), the applied stress is P Kn / R. The scene (the paper preset's): d = 1,
 // density 1, Kn = 1e4, Gn = 16 (absolute), frictionless, no gravity, six stress-controlled walls.
 #include <algorithm>
 #include <chrono>

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The workbench against LAMMPS on the same scene (issue 6). Python 3 standard library only.
+"""The workbench against LAMMPS on the same scene. Python 3 standard library only.
 
     run_peers.py --build BUILD_DIR --out OUT_DIR [--pressures 1e-5,1e-4,1e-3] [--seeds 1,2,3]
                  [--edge 10] [--sizes 1000,10000,100000] [--no-throughput] [--no-relax] [--smoke]

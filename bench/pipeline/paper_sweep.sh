@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Timed headless run of the letter's study (the `paper` preset: 64 samples of ~1070 spheres) and of the
 # speed-against-error study. Prints wall time, samples per second and the steps per pressure, so the
-# 60 s target of the pipeline issue is measured the same way every time.
+# 60 s target of the paper study (docs/performance.md) is measured the same way every time.
 # Usage: bench/pipeline/paper_sweep.sh [BUILD_DIR] [JOBS] [OUT]   (defaults: build/release, nproc, a temp dir)
 set -euo pipefail
 build="${1:-build/release}"

@@ -1,5 +1,5 @@
 // Benchmarks of the statistics library. Run: bench_stats [--benchmark_filter=...]. One thread.
-// The target: maximum-likelihood BE fit of 1e6 energies under 1 s on one core.
+// The target: maximum-likelihood BE fit of 1e6 energies under 1 s on one core.
 #include <benchmark/benchmark.h>
 
 #include <vector>

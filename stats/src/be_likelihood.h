@@ -9,7 +9,8 @@
 //
 // ln L = sum_i 1/2 ln E_i + N [3/2 a - ln Gamma(3/2) - m(s)] - beta sum_i E_i - sum_i ln d_i,
 //   m(s) = ln(Li_{3/2}(z) / z),  d_i = 1 - z exp(-beta E_i) = -expm1(-(beta E_i + x)),
-// which is physics.md's formula with ln Li = m - x and ln(exp(y) - 1) = y + ln d.
+// which is sum_i ln P(E_i) of the BE density (distributions.h) with ln Li_{3/2}(z) = m - x and
+// ln(exp(y) - 1) = y + ln d.
 
 #include <cstddef>
 #include <span>

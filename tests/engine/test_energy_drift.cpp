@@ -14,32 +14,8 @@ using test::report;
 // Proves: over 1e5 steps (~110 time units) the energy of the undamped gas does not drift beyond what
 // the integration error of the contact law explains: a small rise at the default dt that shrinks steeply
 // with dt, and a fluctuation that is second order in dt, as velocity Verlet's error is.
-//
-// For a smooth potential velocity Verlet conserves a shadow energy and shows no drift. The linear
-// contact force has a kink at zero overlap, so each collision leaves an energy error that depends on the
-// phase of the onset and release within a step (one head-on collision at the default dt: up to +-0.77%
-// of the collision's energy). Measured on this sample (its velocities drawn with seed 77, and for the
-// spread with the 12 seeds 77..88), the energy E(t) is then a random walk plus a rise:
-//  - the walk: the rms change of E over one sampling interval (0.108 time units, trend removed) scales
-//    as dt^2, order 2.14 between dtFactor 0.15 and 0.10 (2.05..2.24 over 4 seeds; 1.66..2.24 between
-//    neighbouring pairs of 0.05, 0.075, 0.10, 0.15, 0.20);
-//  - the rise (least-squares trend over the run): +3.52% at 0.15 (12 seeds: +1.7..+4.3%, mean 3.15%),
-//    +0.22% at 0.10 (end value +0.05%; 12 seeds: -0.11..+0.91%, mean 0.32%), 12-seed mean 0.23% at 0.075,
-//    4-seed means 0.06% at 0.05 and 8.9% at 0.20. It is not third order: a power law through the
-//    seed means from 0.05 to 0.20 has order 4.0 +- 0.5, and between 0.15 and 0.10 it is 5.7 (seed 77
-//    alone: 6.8). Below 0.10 a single run's rise is within the walk's noise of zero, so the order cannot
-//    be pinned down from one pair of runs. (Nor is it the isolated collision's mean error, which
-//    vanishes where the contact time is a whole number of steps, 1e-6 at dtFactor 0.17 against 6e-5 at
-//    0.165, while the gas's rise does not: 5.1% and 5.5%, 3 seeds. At this density a sphere meets several
-//    others at once.)
-// A real defect (a contact missed by the neighbour list, a wrong force, unbooked work) shows as a rise
-// or as jumps that do not shrink like this. The test asserts: (1) the walk's order between dtFactor
-// 0.15 and 0.10 lies in [1.7, 2.6] (an error of first order, or jumps at the large step, leave it);
-// (2) the rise at the default dt lies in [+1%, +5%] (the 12 seeds: +1.7..+4.3%, largest error 4.5%; a
-// defect adding ~1.5% of energy over the run at the large step, or removing ~2.5%, fails); (3) the rise
-// shrinks at least like dt^2.5 from 0.15 to 0.10 (12 of 12 seeds, the closest at 1.5^2.7) and stays
-// below 1.5% at 0.10; (4) the run never blows up (checked inside runUndamped) and its largest error stays
-// below 5% at the default dt.
+// The measured figures behind each bound, and what a defect would look like: docs/testing.md, "Energy
+// drift of the undamped gas".
 TEST(EnergyDrift, UndampedDriftOver1e5StepsShrinksSteeplyWithDtAndItsNoiseIsSecondOrder) {
   const auto a = test::runUndamped(0.15, 100000, 100);
   const auto b = test::runUndamped(0.10, 150000, 150);

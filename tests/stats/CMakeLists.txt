@@ -35,7 +35,7 @@ elaston_stats_test(test_bootstrap)
 elaston_stats_test(test_tail_fit)
 elaston_stats_test(test_ensemble)
 elaston_stats_test(test_bad_input)
-# Issue #7: the rival force laws in f = F/<F> and their comparison with BE and MB.
+# The rival force laws in f = F/<F> and their comparison with BE and MB.
 elaston_stats_test(test_force_laws)
 elaston_stats_test(test_force_law_sampling)
 elaston_stats_test(test_force_law_fit)

@@ -1,4 +1,4 @@
-// Issue #3, item 6: empty data, all-equal values, negative or NaN values, too few points, a fit that does
+// Bad input: empty data, all-equal values, negative or NaN values, too few points, a fit that does
 // not converge: a clear error naming the value and the accepted range, or a result flagged as failed;
 // never an abort.
 #include <gsl/gsl_errno.h>

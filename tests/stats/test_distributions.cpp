@@ -14,7 +14,7 @@ using es::testing::logBreakpoints;
 
 namespace {
 
-// beta*mu from -50 to -1e-9 (issue #3) plus the closure mu = 0, at three very different beta.
+// beta*mu from -50 to -1e-9 plus the closure mu = 0, at three very different beta.
 const double kX[] = {0.0, 1e-9, 1e-6, 1e-3, 0.0287, 0.3, 0.999, 1.0, 2.0, 10.0, 50.0};
 const double kBeta[] = {1e-2, 5.13, 1e3};
 

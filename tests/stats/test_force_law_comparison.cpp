@@ -1,4 +1,4 @@
-// The comparison table of the force laws (issue #7): on forces drawn from one law (in an arbitrary force
+// The comparison table of the force laws: on forces drawn from one law (in an arbitrary force
 // unit, normalised by their own sample mean as the pipeline does) the table prefers that law; the table's
 // numbers obey their definitions; every ln L is on f; units scale out; zero forces are dropped and counted;
 // the tail is reported apart; bad input is named. Outcomes are printed ("[ table ]").
@@ -13,9 +13,9 @@
 #include "elaston/stats/distributions.h"
 #include "elaston/stats/errors.h"
 #include "elaston/stats/force_law_comparison.h"
-#include "elaston/stats/format.h"
 #include "elaston/stats/force_law_sampling.h"
 #include "elaston/stats/force_laws.h"
+#include "elaston/stats/format.h"
 #include "elaston/stats/ml_fit.h"
 #include "elaston/stats/rng.h"
 #include "elaston/stats/sampling.h"

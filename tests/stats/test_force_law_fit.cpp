@@ -1,4 +1,4 @@
-// Maximum-likelihood fits of the force laws in f (issue #7): recovery of known parameters from 1e5 values
+// Maximum-likelihood fits of the force laws in f: recovery of known parameters from 1e5 values
 // drawn from each law (within 3 sigma), the reported ln L and errors against the public log-likelihoods
 // (maximum, and the observed information by finite differences), the Mueth bound b = 1, and bad input.
 // The z-scores are printed ("[ z ]") for the record.

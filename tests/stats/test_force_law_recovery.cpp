@@ -1,4 +1,4 @@
-// Calibration of the reported errors over repeats (issue #7): 200 data sets of 1e4 values drawn from each
+// Calibration of the reported errors over repeats: 200 data sets of 1e4 values drawn from each
 // law with fixed seeds, each fitted. The spread of the estimates must match the mean reported error (the
 // observed information) within 15% (200 repeats estimate a standard deviation to 5%: a 3-sigma band), and
 // the mean estimate must lie within 3 standard errors of the truth. The measured ratios are printed.

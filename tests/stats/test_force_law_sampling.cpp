@@ -1,4 +1,4 @@
-// Samplers of the force laws in f (issue #7): each sampler against its law's cdf (Kolmogorov-Smirnov with
+// Samplers of the force laws in f: each sampler against its law's cdf (Kolmogorov-Smirnov with
 // known parameters, so the classical p-value applies) and its mean; the rejection sampler of Mueth's law
 // against inversion of its cdf.
 #include <gtest/gtest.h>

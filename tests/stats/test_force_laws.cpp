@@ -1,4 +1,4 @@
-// The rival force laws in f = F/<F> (issue #7): normalisation, cdf/sf/mean/quantile against quadrature,
+// The rival force laws in f = F/<F>: normalisation, cdf/sf/mean/quantile against quadrature,
 // Radjai's continuity, the self-consistent members, the Jacobian of the BE law in f, and parameter ranges.
 #include <gtest/gtest.h>
 

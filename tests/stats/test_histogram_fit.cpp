@@ -246,7 +246,7 @@ TEST(HistogramFit, UnweightedFitsGiveBackTheParametersAndTheHighestRSquared) {
 }
 
 TEST(HistogramFit, RSquaredDoesNotDiscriminateButChi2Does) {
-  // physics.md: R^2 near 1 does not tell BE from MB. On BE data with beta mu = -2 (close to MB) both
+  // R^2 near 1 does not tell BE from MB. On BE data with beta mu = -2 (close to MB) both
   // laws reach R^2 > 0.998, while chi2/dof of MB is clearly worse.
   es::Rng rng(32);
   const auto e = es::sampleBoseEinstein(es::BoseEinsteinEnergy::fromFugacityLog(1.0, 2.0), 400000, rng);

@@ -1,5 +1,5 @@
-// Model choice by AICc/BIC between BE, MB and the free-shape gamma law (issue #3: "BE data -> AICc prefers
-// BE; MB data -> AICc prefers MB or the BE fit runs to mu -> -infinity and says so; gamma data -> gamma").
+// Model choice by AICc/BIC between BE, MB and the free-shape gamma law: on BE data AICc prefers BE; on MB
+// data it prefers MB, or the BE fit runs to mu -> -infinity and says so; on gamma data it prefers gamma.
 #include <gtest/gtest.h>
 
 #include <cmath>

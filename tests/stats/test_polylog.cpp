@@ -1,5 +1,5 @@
-// Li_s against high-precision references (issue #3: "Li_{3/2} and Li_{5/2} against high-precision
-// reference values across the whole range of z, including both sides of the switch").
+// Li_s against high-precision references: Li_{3/2} and Li_{5/2} across the whole range of z, including both
+// sides of the switch between the series and the expansion.
 //
 // Provenance of every literal below: mpmath 1.3.0, mp.dps = 50, evaluated at the exact binary value of the
 // double argument, as mpmath.polylog(s, z) and cross-checked against z * mpmath.lerchphi(z, s, 1) (agreement
@@ -102,7 +102,7 @@ constexpr Ref kByX[] = {
     {2.0, 5.0, 0.0067493311000530421657},     {2.0, 40.0, 4.2483542552915889998e-18},
 };
 
-// Issue requirement ~1e-12 relative; the implementation reaches ~1e-15, so 1e-13 still leaves margin.
+// Required: ~1e-12 relative; the implementation reaches ~1e-15, so 1e-13 still leaves margin.
 constexpr double kRelTol = 1e-13;
 
 TEST(Polylog, MatchesMpmathAcrossZ) {
@@ -124,7 +124,7 @@ TEST(Polylog, NegExpFormMatchesMpmath) {
 }
 
 TEST(Polylog, ZetaValuesAtOne) {
-  // physics.md: Li_{3/2}(1) = zeta(3/2) = 2.6123753, Li_{5/2}(1) = zeta(5/2) = 1.3414873.
+  // Li_{3/2}(1) = zeta(3/2) = 2.6123753, Li_{5/2}(1) = zeta(5/2) = 1.3414873.
   // Tolerance: gsl_sf_zeta is good to ~2e-15 relative.
   EXPECT_NEAR(es::polylog(1.5, 1.0) / 2.6123753486854883433, 1.0, 4e-15);
   EXPECT_NEAR(es::polylogNegExp(2.5, 0.0) / 1.3414872572509171798, 1.0, 4e-15);

@@ -1,4 +1,4 @@
-// Statistical recovery over repeats (issue #3): 1e5 energies drawn from BE with known (beta, mu), fixed
+// Statistical recovery over repeats: 1e5 energies drawn from BE with known (beta, mu), fixed
 // seed, fitted 100 times. Over the repeats the spread of the estimates must agree with the reported sigma
 // within 20% and the mean must sit within 3 standard errors of the truth; the same for the histogram
 // least-squares fit with its own (chi2/dof-scaled) errors.

@@ -1,5 +1,5 @@
-// The Qt6 embedding of VTK (platform.md): a QOpenGLWidget whose context VTK borrows through a
-// vtkGenericOpenGLRenderWindow. VTK renders into its own framebuffers; paintGL blits VTK's display
+// The Qt6 embedding of VTK (Debian's VTK Qt module is Qt5-only): a QOpenGLWidget whose context VTK borrows
+// through a vtkGenericOpenGLRenderWindow. VTK renders into its own framebuffers; paintGL blits VTK's display
 // framebuffer into the widget's. Mouse events go to a generic interactor with a trackball camera.
 #include "elaston/view3d/force_network_view.h"
 

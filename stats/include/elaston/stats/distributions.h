@@ -5,7 +5,7 @@
 /// Every class offers pdf, logPdf, cdf, sf (= 1 - cdf, accurate in the tail), mean and quantile, and is a
 /// small immutable value type. Constructors validate their parameters and throw InvalidInput.
 /// Evaluation at E < 0 gives pdf 0 (logPdf -inf, cdf 0); NaN arguments give NaN.
-/// Formulas: physics.md ("Distributions"; ../shared/notes/ from the repository root).
+/// Formulas: stats/README.md, "Formulas used".
 
 #include <cmath>
 #include <limits>

@@ -1,39 +1,10 @@
 #pragma once
 /// \file histogram_fit.h
-/// The letter's method: weighted nonlinear least squares of a law to histogram densities (GSL
-/// gsl_multifit_nlinear, trust-region Levenberg-Marquardt), and its two-step procedure.
-///
-/// Model: y_i = A * P(bin i) where P is the NORMALISED law (distributions.h) and A an amplitude (~1 when
-/// the law describes all the data; the letter's own proportionality constant is reported as
-/// letterAmplitude). Parameters inside the fit: A, ln beta and theta = ln(-mu), so beta > 0 and mu < 0
-/// hold by construction. Weights 1/sigma_i^2 with Poisson sigma_i (see HistogramWeights); bins are first
-/// merged to >= minCount counts (no empty bin ever enters). Errors: covariance (J^T W J)^-1 scaled by
-/// chi2/dof (with model weights chi2 is the deviance, see HistogramWeights), i.e. parameter errors scaled
-/// by sqrt(chi2/dof), then transformed to (A, beta, mu). R^2 is not what the fit maximises: an unweighted
-/// fit of the densities would reach a higher R^2 with a worse likelihood.
-/// R^2 = 1 - SS_res / SS_tot on the (unweighted) densities, as the letter quotes it; note that R^2 close to 1
-/// does not discriminate BE from MB (physics.md): use chi2/dof and the unbinned fits of ml_fit.h.
-///
-/// BinModel::Integrated compares each bin with the law's average over the bin, (cdf(hi) - cdf(lo)) /
-/// width: unbiased for any bin width. BinModel::Center evaluates the pdf at the bin center (what a quick
-/// fit does; biased where the pdf is curved on the scale of a bin, e.g. the E^-1/2 peak when mu -> 0-).
-///
-/// Boundaries (BE), decided like the unbinned fit's: the fit is repeated with mu held at its bound 0- and
-/// at its MB limit -inf (same weights); if chi2 rises by less than 2.706 chi2/dof (one-sided 95%), the
-/// bound is not excluded and `muAtBound` / `degenerateToMB` is set (deltaChi2MuZero / deltaChi2MB give the
-/// rises). The flags are also set when x = -beta mu itself ends below 1e-6 or above 20 (the fit ran to the
-/// bound). Then muError is NaN, the errors of (A, beta) are given at fixed mu, and the message says so;
-/// ok stays true (the bound is an answer, not a failure).
-/// Bad input (an empty histogram, fewer usable bins than parameters + 1, kn missing for force fits,
-/// a model not supported) throws InvalidInput; a fit that does not converge returns ok == false.
-/// Determined parameters (fitHistogram, hence the letter's first step): a converged fit is ok only if the
-/// standard error of every parameter it estimates (A, beta, and mu unless at a bound or not given for a
-/// failed full covariance) is a finite number > 0, and for A and beta at most 10 times the parameter's
-/// magnitude (a mu near 0 with a larger error is consistent with 0: an answer, not a failure).
-/// Otherwise ok == false, the message says "parameters not determined" and names them, and every value
-/// and error is still the fit's own (e.g. BE on 30 forces in 6 bins: beta ~ 3e-5, A ~ 1e3 +- 3e8);
-/// fitLetterProcedure then does not run the second step. fitHistogramAmplitude (the
-/// second step, beta and mu fixed) is not subject to this rule.
+/// The letter's method: weighted nonlinear least squares of a normalised law times an amplitude to
+/// histogram densities (GSL trust-region Levenberg-Marquardt), and its two-step procedure. R^2 is given as
+/// the letter quotes it, but R^2 close to 1 does not tell BE from MB: chi2/dof and the unbinned fits of
+/// ml_fit.h do. The model, the weights and errors, the bin models, the bound tests, bad input and when a
+/// fit counts as determined: stats/README.md, "The letter's histogram fit".
 
 #include <Eigen/Core>
 #include <limits>

@@ -7,7 +7,7 @@
 /// throw InvalidInput (naming the bad value); a fit that does not converge returns ok == false.
 ///
 /// Boundaries of the Bose-Einstein fit (README "Boundary flags"). mu lives in (-inf, 0]:
-///  - mu -> 0- is the NORMAL case for real packings (physics.md). The fit converges there. If mu = 0 is
+///  - mu -> 0- is the NORMAL case for real packings (docs/findings.md). The fit converges there. If mu = 0 is
 ///    not excluded, i.e. 2 [ln L_max - ln L(mu = 0)] < 2.706 (one-sided 95% for a bound), `atBoundary` is
 ///    set, muError is NaN (a symmetric error is meaningless at a bound) and `muLowerLimit95` gives the
 ///    one-sided limit mu > muLowerLimit95 from the profile likelihood.

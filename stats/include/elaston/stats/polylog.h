@@ -5,7 +5,7 @@
 /// The Bose-Einstein law needs Li_{3/2} (normalisation), Li_{5/2} (mean), Li_2 (mean force) and, for the
 /// likelihood derivatives, Li_{1/2} and Li_{-1/2}, all at z = exp(beta mu) in (0, 1].
 ///
-/// Method (physics.md, "Distributions"):
+/// Method:
 ///  - z <= 1/2 (x = -ln z >= ln 2): the defining series, summed until the terms drop below 1e-17 of the sum;
 ///  - z > 1/2: the expansion around x = -ln z = 0 (convergent for |x| < 2 pi),
 ///      Li_s(e^-x) = Gamma(1 - s) x^(s-1) + sum_{k>=0} zeta(s - k) (-x)^k / k!         (s not a positive

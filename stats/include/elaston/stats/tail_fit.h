@@ -4,7 +4,7 @@
 /// unbinned maximum likelihood on the tail values with the density normalised on (threshold, inf):
 ///   Z = c^(-(gamma+1)/alpha) Gamma((gamma+1)/alpha, c f0^alpha) / alpha   (upper incomplete gamma).
 ///
-/// Why it matters (physics.md): the BE force law P(F) ~ F^2 / (exp(beta (F^2/(2 Kn) - mu)) - 1) has a
+/// Why it matters: the BE force law P(F) ~ F^2 / (exp(beta (F^2/(2 Kn) - mu)) - 1) has a
 /// Gaussian tail, alpha = 2, while published 3D packings show exp(-c f^1.7) and experiments exponential
 /// tails. Two cautions the number cannot hide (measured, tests/stats/test_tail_fit.cpp):
 ///  - the prefactor matters: with gamma = 0 (the published form) the F^2 prefactor of the BE/MB force

@@ -1,6 +1,6 @@
 // The 3D view of a packing: spheres, walls and the force-chain network, in a Qt6 QOpenGLWidget that
-// hosts a VTK render window (Debian's VTK Qt module is Qt5-only, so the embedding is ours; see
-// docs in platform.md). VTK stays out of this header: files including it compile fast.
+// hosts a VTK render window (Debian's VTK Qt module is Qt5-only, so the embedding is ours:
+// force_network_view.cpp). VTK stays out of this header: files including it compile fast.
 //
 // Mouse: left drag rotates (trackball camera), right drag or the wheel zooms, middle drag or
 // shift + left drag pans; a click (press and release without moving) picks; key R resets the camera.
