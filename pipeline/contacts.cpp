@@ -23,7 +23,7 @@ Contacts readContacts(const std::string& text, const std::string& origin, const 
                         "its samples/<id>/elastons.csv)");
   const CsvTable t = parseCsv(text, origin);
   const int cf = t.column("force"), ce = t.column("energy"), co = t.column("overlap"), c1 = t.column("id1"),
-            c2 = t.column("id2"), ct = t.column("tangential_force");
+            c2 = t.column("id2"), ct = t.column("tangential_force"), cw = t.column("wall_distance");
   if (cf < 0 && ce < 0 && co < 0) {
     // A LAMMPS `dump local` or a YADE text export is separated by blanks: say so rather than only
     // "no column named force".
@@ -42,6 +42,13 @@ Contacts readContacts(const std::string& text, const std::string& origin, const 
                         (cf >= 0 ? ": without an energy column the energies come from E = F^2 / (2 Kn)"
                                  : ": without an energy column the energies come from E = Kn overlap^2 / 2") +
                         ": give --kn");
+  if (!(o.wallLayer >= 0) || !std::isfinite(o.wallLayer))
+    throw PipelineError("the wall layer " + text::shortest(o.wallLayer) +
+                        " is out of range: accepted a length in [0, inf)");
+  if (o.wallLayer > 0 && cw < 0)
+    throw PipelineError(origin +
+                        ": no column named wall_distance: a wall layer needs each contact's distance to the "
+                        "nearest wall (elastons.csv has it)");
   Contacts c;
   c.rows = t.rows.size();
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
@@ -93,6 +100,21 @@ Contacts readContacts(const std::string& text, const std::string& origin, const 
       ++c.wallsLeftOut;
       continue;
     }
+    // The bulk's statistics, as bulkContactStatistics takes them: a sphere-sphere contact nearer to a wall
+    // than the layer is left out.
+    // (A contact point pushed past a wall has a negative distance: it is within the layer too.)
+    auto distance = [&] {
+      const std::string& s = row[static_cast<std::size_t>(cw)];
+      const auto v = text::parseDouble(s);
+      if (!v || std::isnan(*v))
+        throw PipelineError(where(origin, t, r, cw) + " = '" + s +
+                            "' is not a number; accepted a distance (C notation: 1.5e-3)");
+      return *v;
+    };
+    if (!wall && o.wallLayer > 0 && distance() < o.wallLayer) {
+      ++c.wallLayerLeftOut;
+      continue;
+    }
     double force = F;
     if (cf < 0 && co >= 0 && haveKn) force = kn * d;
     const double energy = ce >= 0 ? E : relation.energyFromForce(force);
@@ -113,6 +135,9 @@ Contacts readContacts(const std::string& text, const std::string& origin, const 
                         (c.wallsLeftOut ? ", " + std::to_string(c.wallsLeftOut) +
                                               " of them wall contacts, left out without --include-walls"
                                         : "") +
+                        (c.wallLayerLeftOut ? ", " + std::to_string(c.wallLayerLeftOut) +
+                                                  " of them within the wall layer, left out"
+                                            : "") +
                         ")");
   return c;
 }

@@ -21,7 +21,8 @@ using namespace elaston::pipeline;
 
 namespace {
 const char* kAnalyzeHelp =
-    "usage: elaston analyze CONTACTS.csv --out DIR [--kn VALUE] [--include-walls] [--bootstrap N]\n"
+    "usage: elaston analyze CONTACTS.csv --out DIR [--kn VALUE] [--include-walls] [--wall-layer LENGTH]\n"
+    "                       [--bootstrap N]\n"
     "\n"
     "The workbench's statistics on contact data from anywhere (LAMMPS, YADE, ... exported to CSV).\n"
     "CONTACTS.csv: comma separated, a header row naming the columns; '#' lines are comments. Columns\n"
@@ -36,6 +37,9 @@ const char* kAnalyzeHelp =
     "1/2 Kn overlap^2 by more than a relative 1e-3 (a nonzero tangential_force lets it exceed it).\n"
     "  --kn VALUE        contact stiffness Kn (> 0): needed for force fits and conversions\n"
     "  --include-walls   keep contacts with a wall (an id < 0)\n"
+    "  --wall-layer LENGTH  leave out the sphere-sphere contacts whose wall_distance column is below\n"
+    "                    LENGTH (> 0), as a study does with statistics.wallLayer (LENGTH = that times\n"
+    "                    sample.diameter): its samples/<id>/elastons.csv then gives the study's numbers\n"
     "  --bootstrap N     parametric-bootstrap replicas for KS p-values, [0, 100000] (default 100)\n"
     "Writes DIR/fits.csv, DIR/analysis.json, DIR/histograms/*.csv, DIR/figures/*.png|svg, DIR/report.html.\n";
 
@@ -161,6 +165,7 @@ int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::o
                              {{"--out", nullptr, true},
                               {"--kn", nullptr, true},
                               {"--include-walls", nullptr, false},
+                              {"--wall-layer", nullptr, true},
                               {"--bootstrap", nullptr, true}});
   if (wantsHelp(args)) {
     out << kAnalyzeHelp;
@@ -173,6 +178,8 @@ int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::o
       co.kn = positiveNumber("--kn", o.value);
     } else if (o.name == "--include-walls") {
       co.includeWalls = true;
+    } else if (o.name == "--wall-layer") {
+      co.wallLayer = positiveNumber("--wall-layer", o.value);
     } else if (o.name == "--bootstrap") {
       boot = integerIn("--bootstrap", o.value, 0, 100000);
     } else if (input.empty()) {
@@ -208,9 +215,11 @@ int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::o
   writeAnalysisReport(outDir, c, sv.figures ? figs : std::vector<NamedFigure>{}, notes, input);
   for (auto& n : notes) err << "note: " << n << "\n";
   const auto& be = c.fits.ml.boseEinstein;
-  out << c.fits.contacts << " contacts"
-      << (contacts.wallsLeftOut ? " (" + std::to_string(contacts.wallsLeftOut) + " wall contacts left out)"
-                                : "");
+  std::string left;
+  if (contacts.wallsLeftOut) left = std::to_string(contacts.wallsLeftOut) + " wall contacts";
+  if (contacts.wallLayerLeftOut)
+    left += (left.empty() ? "" : ", ") + std::to_string(contacts.wallLayerLeftOut) + " within the wall layer";
+  out << c.fits.contacts << " contacts" << (left.empty() ? "" : " (" + left + " left out)");
   if (c.fits.ok)
     out << ": BE beta = " << withError(be.beta, be.betaError) << ", mu = " << muSummary(be)
         << "; preferred energy law by AICc: " << stats::displayName(c.fits.ml.bestByAicc) << "\n";

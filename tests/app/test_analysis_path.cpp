@@ -1,7 +1,8 @@
 // One analysis path: the same contacts give the same fits through the window's live fits
 // (window::computeLiveFits on the sample's snapshot), `elaston analyze` (pipeline::analyseContacts on the
 // sample's elastons.csv) and one pressure of a study (pipeline::analyseStudy's pooled fits and extras),
-// to the last bit; the wall layer leaves out the same contacts live as in the study.
+// to the last bit; the wall layer leaves out the same contacts live, in the study and in `elaston analyze
+// --wall-layer`.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "app_test_support.h"
+#include "elaston/text/numbers.h"
 #include "pipeline/analysis.h"
 #include "pipeline/contacts.h"
 #include "pipeline/files.h"
@@ -167,7 +169,8 @@ TEST(AnalysisPath, TheLiveFitsTheCommandLineAndAStudyPressureGiveTheSameFits) {
 }
 
 // With statistics.wallLayer the study leaves out the contacts near the walls; the live fits of the same
-// snapshot leave out the same ones (the frame carries the experiment's layer).
+// snapshot leave out the same ones (the frame carries the experiment's layer), and so does `elaston
+// analyze --wall-layer` on the sample's elastons.csv (its wall_distance column).
 TEST(AnalysisPath, TheWallLayerLeavesOutTheSameContactsLiveAsInTheStudy) {
   TempDir dir("analysis_path_layer");
   const SmallStudy s = runStudy(0.5, 0, dir.path);
@@ -184,6 +187,23 @@ TEST(AnalysisPath, TheWallLayerLeavesOutTheSameContactsLiveAsInTheStudy) {
   ContactAnalysisOptions o;
   o.relation = experimentRelation(s.e);
   expectSameFits(analyseContacts(c, o).fits, studyFits);
+  // `elaston analyze samples/p01_s00/elastons.csv --kn Kn --wall-layer 0.5 d` takes the same bulk.
+  const double layer = s.e.statistics.wallLayer * s.e.sample.diameter;
+  ContactsOptions co;
+  co.kn = s.e.config.material.kn;
+  co.wallLayer = layer;
+  const std::string csv = dir / ("samples/" + r.task.id + "/elastons.csv");
+  const Contacts read = readContacts(readFile(csv), csv, co);
+  EXPECT_EQ(read.wallLayerLeftOut, static_cast<std::size_t>(r.wallLayerContacts));
+  const ContactAnalysis cli = analyseContacts(statisticsContacts(read.energies, read.forces, o.relation), o);
+  expectSameFits(cli.fits, studyFits);
+  const auto run = elaston::testing::run("analyze " + csv + " --kn " + text::exact(co.kn) + " --wall-layer " +
+                                         text::exact(layer) + " --bootstrap 0 --out " + (dir / "analyze"));
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_EQ(run.output.rfind(std::to_string(studyFits.contacts) + " contacts (", 0), 0u) << run.output;
+  EXPECT_NE(run.output.find(", " + std::to_string(r.wallLayerContacts) + " within the wall layer left out)"),
+            std::string::npos)
+      << run.output;
 #if ELASTON_LIVE_PATH
   window::LiveFrame frame;
   frame.snapshot = s.sessions[k]->simulation().snapshot();
@@ -194,4 +214,24 @@ TEST(AnalysisPath, TheWallLayerLeavesOutTheSameContactsLiveAsInTheStudy) {
   expectSameFits(live.analysis.fits, studyFits);
   expectSameForceLaws(live.forceLaws, study.extras[k].forceLaws);
 #endif
+}
+
+// --wall-layer: a file without the distances it compares is refused naming the column, a layer out of
+// range naming its range.
+TEST(AnalysisPath, AWallLayerNeedsTheWallDistanceColumnAndAPositiveLength) {
+  TempDir d("analysis_path_refused");
+  std::string csv = "id1,id2,force\n";
+  for (int i = 1; i <= 12; ++i)
+    csv += std::to_string(i) + "," + std::to_string(i + 1) + "," + std::to_string(i) + "\n";
+  writeFileAtomic(d / "forces.csv", csv);
+  auto r = elaston::testing::run("analyze " + (d / "forces.csv") + " --kn 1e4 --wall-layer 0.5 --out " +
+                                 (d / "a"));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("forces.csv: no column named wall_distance"), std::string::npos) << r.output;
+  r = elaston::testing::run("analyze " + (d / "forces.csv") + " --kn 1e4 --wall-layer -1 --out " + (d / "a"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--wall-layer -1 is out of range: accepted a number in (0, inf)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(d / "a")) << "refused input writes nothing";
 }
