@@ -149,23 +149,26 @@ TEST(Study, TheFeaturedImageIsDrawnFromTheFeaturedSamplesStateWhenFiguresAndStat
     EXPECT_NE(readFile(d / "report.html").find("force_network.png"), std::string::npos);
   }
   drawn.clear();
+  // A study of `x` run and finished with `services` (its files written).
+  const auto runAndFinish = [](const Experiment& x, const StudyServices& services, const std::string& tag) {
+    TempDir d(tag);
+    const Study study(x, d.path, services);
+    StudyFinish f = study.finish(study.run());
+    EXPECT_EQ(f.outcome, Outcome::Written) << tag;
+    EXPECT_TRUE(fileExists(d / "report.html")) << tag;
+    return f;
+  };
   {  // outputs.figures = false: no figure at all, so no image and no note about it
     Experiment noFigures = e;
     noFigures.outputs.figures = false;
-    TempDir d("study_image_nofig");
-    const Study study(noFigures, d.path, sv);
-    const StudyFinish f = study.finish(study.run());
-    EXPECT_EQ(f.outcome, Outcome::Written);
+    const StudyFinish f = runAndFinish(noFigures, sv, "study_image_nofig");
     EXPECT_TRUE(drawn.empty());
     EXPECT_TRUE(f.images.empty());
   }
   {  // outputs.state = false: nothing to draw from, which the note says
     Experiment noState = e;
     noState.outputs.state = false;
-    TempDir d("study_image_nostate");
-    const Study study(noState, d.path, sv);
-    const StudyFinish f = study.finish(study.run());
-    EXPECT_EQ(f.outcome, Outcome::Written);
+    const StudyFinish f = runAndFinish(noState, sv, "study_image_nostate");
     EXPECT_TRUE(drawn.empty());
     ASSERT_FALSE(f.notes.empty());
     EXPECT_NE(f.notes.front().find("was not written (outputs.state = false)"), std::string::npos)
@@ -176,13 +179,9 @@ TEST(Study, TheFeaturedImageIsDrawnFromTheFeaturedSamplesStateWhenFiguresAndStat
     failing.forceNetworkImage = [](const Snapshot&, const std::string&, int, int) {
       throw std::runtime_error("no GL today");
     };
-    TempDir d("study_image_fails");
-    const Study study(e, d.path, failing);
-    const StudyFinish f = study.finish(study.run());
-    EXPECT_EQ(f.outcome, Outcome::Written);
+    const StudyFinish f = runAndFinish(e, failing, "study_image_fails");
     ASSERT_FALSE(f.notes.empty());
     EXPECT_EQ(f.notes.front(), "no 3D image: no GL today");
-    EXPECT_TRUE(fileExists(d / "report.html"));
   }
 }
 
