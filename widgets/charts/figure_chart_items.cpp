@@ -17,9 +17,12 @@ constexpr double kErrorBarZ = 3.9;
 constexpr double kFrameZ = 4.5;
 }  // namespace
 
-ErrorBarItem::ErrorBarItem(FigureChart* chart) : QGraphicsItem(chart), chart_(chart) {
-  setZValue(kErrorBarZ);
+PlotAreaItem::PlotAreaItem(FigureChart* chart, double z, double margin)
+    : QGraphicsItem(chart), chart_(chart), margin_(margin) {
+  setZValue(z);
 }
+
+ErrorBarItem::ErrorBarItem(FigureChart* chart) : PlotAreaItem(chart, kErrorBarZ, 2) {}
 
 void ErrorBarItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
   const QRectF area = chart_->plotArea();
@@ -54,9 +57,7 @@ void ErrorBarItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWi
   painter->restore();
 }
 
-FrameItem::FrameItem(FigureChart* chart) : QGraphicsItem(chart), chart_(chart) {
-  setZValue(kFrameZ);
-}
+FrameItem::FrameItem(FigureChart* chart) : PlotAreaItem(chart, kFrameZ, 4) {}
 
 void FrameItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
   const QRectF area = chart_->plotArea();
