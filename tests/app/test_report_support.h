@@ -18,6 +18,7 @@
 
 namespace elaston::testing::report {
 using namespace elaston::pipeline;
+using elaston::testing::TempDir;
 
 inline constexpr double kKn = 1e4;
 

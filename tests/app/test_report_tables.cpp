@@ -14,9 +14,7 @@
 #include "test_report_support.h"
 
 using namespace elaston;
-using namespace elaston::pipeline;
-using namespace elaston::testing::report;
-using elaston::testing::TempDir;
+using namespace elaston::testing::report;  // and elaston::pipeline
 
 // ---- 1. One <E>, titles that say what differs, plurals, bootstrap floors, rounding ------------------------
 
