@@ -17,9 +17,9 @@ std::mutex& hdf5Mutex() {
   return m;
 }
 
-class SessionRun final : public SampleEngine::Run {
+class ProjectRun final : public SampleEngine::Run {
  public:
-  SessionRun(std::unique_ptr<SampleSession> session, const RunResult& rr)
+  ProjectRun(std::unique_ptr<SampleSession> session, const RunResult& rr)
       : session_(std::move(session)), result_(rr), record_(session_->record()) {}
   bool cancelled() const override { return result_.status == RunStatus::Cancelled; }
   std::string failure() const override {
@@ -36,9 +36,9 @@ class SessionRun final : public SampleEngine::Run {
   SampleRecord record_;
 };
 
-class SessionWorker final : public SampleEngine::Worker {
+class ProjectWorker final : public SampleEngine::Worker {
  public:
-  SessionWorker(const Experiment& e, int threads) : exp_(e) {
+  ProjectWorker(const Experiment& e, int threads) : exp_(e) {
     if (threads > 1) pool_ = std::make_unique<ThreadPool>(threads);
   }
   std::unique_ptr<SampleEngine::Run> run(const SampleTask& task, const std::atomic<bool>* cancel) override {
@@ -47,7 +47,7 @@ class SessionWorker final : public SampleEngine::Worker {
     const RunResult rr = session->relax({}, cancel);
     // The run keeps its session (for its files); the session's executor is this worker's pool, so a run
     // must not outlive its worker (the sweep ends each run before the next sample).
-    return std::make_unique<SessionRun>(std::move(session), rr);
+    return std::make_unique<ProjectRun>(std::move(session), rr);
   }
 
  private:
@@ -58,7 +58,7 @@ class SessionWorker final : public SampleEngine::Worker {
 class ProjectEngine final : public SampleEngine {
  public:
   std::unique_ptr<Worker> worker(const Experiment& e, int threads) const override {
-    return std::make_unique<SessionWorker>(e, threads);
+    return std::make_unique<ProjectWorker>(e, threads);
   }
 };
 }  // namespace

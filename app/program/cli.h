@@ -11,6 +11,7 @@
 
 #include "elaston/simulation.h"
 #include "pipeline/figure_spec.h"
+#include "pipeline/study.h"
 #include "pipeline/sweep.h"
 
 namespace elaston::cli {
@@ -18,7 +19,7 @@ namespace elaston::cli {
 struct Services {
   pipeline::FigureRenderer* figures = nullptr;  ///< null: figures are skipped (data still in histograms/)
   /// Renders the force network of a snapshot to a PNG; throws with a message (e.g. no display). Null: none.
-  std::function<void(const Snapshot&, const std::string& path, int w, int h)> forceNetworkImage;
+  pipeline::ForceNetworkImager forceNetworkImage;
 };
 
 /// Runs the command in args (args[0] is the command: "run", "analyze", "speed-study", "keys", "help").
