@@ -7,7 +7,7 @@
 //             charts and the fits all on, observed for S seconds after a 3 s warm-up (the figures of
 //             the run itself, not of its start):
 //             - the GUI thread's event-loop gaps: the time between two ticks of a 10 ms timer (max, 50th,
-//               90th and 99th percentile; issue 5's target: no gap over 100 ms at 1e4 spheres);
+//               90th and 99th percentile; the window's target: no gap over 100 ms at 1e4 spheres);
 //             - frames/s shown (the worker publishes at most 5 a second), new pictures/s on screen (the view
 //               paces them by their cost) and window composes/s (each also redraws the GL view),
 //               fits/s shown, steps/s of the simulation, and the fit worker's time per fit;
@@ -348,8 +348,8 @@ int main(int argc, char** argv) {
                        r.closedMidRun ? "mid-run" : "at rest", r.closeMs));
   }
   print(
-      text::format("largest event-loop gap over %d runs: %.0f ms (issue 5's target at 1e4 spheres: at most "
-                   "100 ms)\n",
+      text::format("largest event-loop gap over %d runs: %.0f ms (the window's target at 1e4 spheres: "
+                   "at most 100 ms)\n",
                    runs, worstGap));
   const Spread c = chartUpdates();
   print(text::format(
