@@ -63,7 +63,10 @@ Contacts readContacts(const std::string& text, const std::string& origin, const 
       if (!std::isfinite(*v) || *v < 0)
         throw PipelineError(where(origin, t, r, col) + " = '" + s +
                             "': " + (std::isfinite(*v) ? "a negative " : "a non-finite ") + what +
-                            "; accepted a finite number >= 0");
+                            "; accepted a finite number >= 0" +
+                            (col == cf && std::isfinite(*v)
+                                 ? " (a negative force only with an overlap > 0: a dashpot pulling)"
+                                 : ""));
       return *v;
     };
     auto id = [&](int col) -> long long {
@@ -77,8 +80,23 @@ Contacts readContacts(const std::string& text, const std::string& origin, const 
     };
     const bool wall = id(c1) < 0 || id(c2) < 0;
     const double E = ce >= 0 ? value(ce, "energy") : std::nan("");
-    const double F = cf >= 0 ? value(cf, "force") : std::nan("");
     const double d = co >= 0 ? value(co, "overlap") : std::nan("");
+    // A spring-dashpot contact whose spring is compressed (overlap > 0) carries a negative normal force
+    // while its dashpot pulls it apart faster than the spring pushes (F = Kn delta - Gn v_n, as the
+    // engine and LAMMPS gran/hooke leave it): taken as F = 0, as a study's statistics take it
+    // (contactStatistics). Without an overlap > 0 a negative force is refused (a sign convention or a
+    // column mixed up).
+    double F = std::nan("");
+    if (cf >= 0) {
+      const std::string& s = row[static_cast<std::size_t>(cf)];
+      const auto v = text::parseDouble(s);
+      if (v && std::isfinite(*v) && *v < 0 && d > 0) {
+        F = 0;
+        ++c.pullingForces;
+      } else {
+        F = value(cf, "force");
+      }
+    }
     // Checked on sphere-sphere rows only: a wall's stiffness may differ from Kn (material.wallKn).
     if (ce >= 0 && co >= 0 && haveKn && !wall) {
       const double normal = 0.5 * kn * d * d;

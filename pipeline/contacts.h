@@ -39,11 +39,15 @@ struct Contacts {
   std::size_t rows = 0;              ///< data rows in the file
   std::size_t wallsLeftOut = 0;      ///< rows with a wall, left out (ContactsOptions::includeWalls false)
   std::size_t wallLayerLeftOut = 0;  ///< sphere-sphere rows within ContactsOptions::wallLayer, left out
+  /// Rows kept with a negative force and an overlap > 0 (a dashpot pulling), taken as F = 0 as a study
+  /// takes them.
+  std::size_t pullingForces = 0;
 };
 
 /// Reads the contacts CSV text (`origin` names it in messages). Throws PipelineError for: a binary file
 /// (a state.h5 given by mistake), no force, energy or overlap column, energies that need Kn without it, a
-/// cell that is not a number, a negative or non-finite overlap, force, energy or wall distance, an id that
+/// cell that is not a number, a negative or non-finite overlap or energy, a non-finite force or a negative
+/// one on a row without an overlap > 0, a wall distance that is not a number, an id that
 /// is not an integer, an energy that disagrees with 1/2 Kn overlap^2 (kEnergyOverlapTolerance), a wall
 /// layer without a wall_distance column, or no contacts.
 Contacts readContacts(const std::string& text, const std::string& origin, const ContactsOptions& options);

@@ -35,6 +35,8 @@ const char* kAnalyzeHelp =
     "At least one of force, energy, overlap is needed. A row is refused, naming its line and column, for\n"
     "a negative or non-finite value, or (with --kn, energy and overlap) an energy that differs from\n"
     "1/2 Kn overlap^2 by more than a relative 1e-3 (a nonzero tangential_force lets it exceed it).\n"
+    "A negative force on a row with an overlap > 0 (a dashpot pulling) is taken as F = 0, as a study\n"
+    "takes it.\n"
     "  --kn VALUE        contact stiffness Kn (> 0): needed for force fits and conversions\n"
     "  --include-walls   keep contacts with a wall (an id < 0)\n"
     "  --wall-layer LENGTH  leave out the sphere-sphere contacts whose wall_distance column is below\n"
@@ -213,6 +215,10 @@ int analyzeCommand(const std::vector<std::string>& a, const Services& sv, std::o
   const auto figs = contactFigures(c, 1000, 720, "");
   const auto notes = writeFigures(outDir, figs, sv.figures);
   writeAnalysisReport(outDir, c, sv.figures ? figs : std::vector<NamedFigure>{}, notes, input);
+  if (contacts.pullingForces)
+    err << "note: " << contacts.pullingForces
+        << " contacts with an overlap > 0 have a negative normal force (their dashpot pulling): taken as "
+           "F = 0, as a study takes them\n";
   for (auto& n : notes) err << "note: " << n << "\n";
   const auto& be = c.fits.ml.boseEinstein;
   std::string left;

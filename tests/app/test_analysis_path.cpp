@@ -16,6 +16,7 @@
 #include "pipeline/contacts.h"
 #include "pipeline/files.h"
 #include "pipeline/sample_run.h"
+#include "pipeline/statefile/state_file.h"
 #include "pipeline/sweep.h"
 #if ELASTON_LIVE_PATH
 #include "window/live_types.h"
@@ -234,4 +235,39 @@ TEST(AnalysisPath, AWallLayerNeedsTheWallDistanceColumnAndAPositiveLength) {
             std::string::npos)
       << r.output;
   EXPECT_FALSE(std::filesystem::exists(d / "a")) << "refused input writes nothing";
+}
+
+// A contact whose dashpot pulls (overlap > 0, F = Kn delta - Gn v_n < 0: the project's own elastons.csv
+// of a large sample has some) is read as a study takes it, F = 0 with its energy kept; a negative force
+// without an overlap is still refused.
+TEST(AnalysisPath, APullingDashpotContactIsReadAsAStudyTakesIt) {
+  std::string csv = "id1,id2,overlap,force,energy\n";
+  for (int i = 1; i <= 12; ++i) {
+    const double ov = 0.001 * i;
+    csv += std::to_string(i) + ",0," + text::exact(ov) + "," + text::exact(100 * ov) + "," +
+           text::exact(0.5 * 100 * ov * ov) + "\n";
+  }
+  const std::string pulling = csv + "13,0,0.001,-0.1,5e-05\n";
+  ContactsOptions co;
+  co.kn = 100;
+  const Contacts c = readContacts(pulling, "pulling.csv", co);
+  EXPECT_EQ(c.pullingForces, 1u);
+  ASSERT_EQ(c.forces.size(), 13u);
+  EXPECT_EQ(c.forces.back(), 0.0);
+  EXPECT_EQ(c.energies.back(), 5e-05);
+  // The study's reading of the same contact (the engine's elaston).
+  Elaston e;
+  e.a = 13, e.b = 0, e.overlap = 0.001, e.normalForce = -0.1, e.energy = 5e-05;
+  std::vector<double> energies, forces;
+  contactStatistics({e}, energies, forces);
+  EXPECT_EQ(forces.at(0), c.forces.back());
+  EXPECT_EQ(energies.at(0), c.energies.back());
+  try {
+    (void)readContacts(csv + "13,0,0,-0.1,0\n", "pushed.csv", co);
+    ADD_FAILURE() << "a negative force without an overlap was read";
+  } catch (const PipelineError& ex) {
+    EXPECT_NE(std::string(ex.what()).find("pushed.csv: line 14, column 4 (force) = '-0.1': a negative force"),
+              std::string::npos)
+        << ex.what();
+  }
 }

@@ -118,7 +118,7 @@ TEST(Cli, AnalyzeRefusesDamagedContactsNamingLineAndColumn) {
       {"1,2,-0.001,0.1,5e-5", "line 15, column 3 (overlap) = '-0.001': a negative overlap"},
       {"1,2,nan,0.1,5e-5", "line 15, column 3 (overlap) = 'nan': a non-finite overlap"},
       {"1,2,0.001,inf,5e-5", "line 15, column 4 (force) = 'inf': a non-finite force"},
-      {"1,2,0.001,-0.1,5e-5", "line 15, column 4 (force) = '-0.1': a negative force"},
+      {"1,2,0,-0.1,0", "line 15, column 4 (force) = '-0.1': a negative force"},
       {"1,2,0.001,0.1,-5e-5", "line 15, column 5 (energy) = '-5e-5': a negative energy"},
       {"1,2,0.001,0.1,-inf", "line 15, column 5 (energy) = '-inf': a non-finite energy"},
       {"1,2,0.001,0.1,0.5e-4x", "line 15, column 5 (energy) = '0.5e-4x' is not a number"},
