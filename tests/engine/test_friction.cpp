@@ -104,8 +104,8 @@ TEST(Friction, FrictionalSampleRelaxesWithSaneContactsAndCoulombLimit) {
   EXPECT_LT(o.packingFraction, r0.final.packingFraction);
 }
 
-// Proves: a frictionless scene allocates no rotation and no contact history (physics.md: the engine
-// must not pay for what the scene does not use), before and after running, rebuilds included.
+// Proves: a frictionless scene allocates no rotation and no contact history (a scene pays only for what it
+// uses), before and after running, rebuilds included.
 TEST(Friction, FrictionlessRunAllocatesNoRotationOrHistory) {
   SimulationConfig cfg;
   cfg.walls.setHydrostatic(2.0);

@@ -149,8 +149,8 @@ Simulation* RelaxedLetterSample::sim_ = nullptr;
 RunResult* RelaxedLetterSample::result_ = nullptr;
 
 // Proves: the relaxed letter sample is a plausible granular packing: converged, packing fraction in
-// 0.55 .. 0.65, coordination 4.5 .. 6.5 (thinned HCP keeps order: physics.md quotes 4.9 .. 5.7 and
-// 0.58 .. 0.61 from other codes), rattlers present and counted, the non-rattlers with >= 4 contacts.
+// 0.55 .. 0.65, coordination 4.5 .. 6.5 (thinned HCP keeps order: other codes report 4.9 .. 5.7 and
+// 0.58 .. 0.61 for such packings), rattlers present and counted, the non-rattlers with >= 4 contacts.
 TEST_F(RelaxedLetterSample, PackingFractionCoordinationAndRattlersAreSane) {
   const Observables& o = result_->final;
   report("letter.steps", static_cast<double>(result_->steps));

@@ -1,5 +1,5 @@
 // Two equal spheres colliding head-on in open space, against the closed forms of the linear
-// spring-dashpot (physics.md): m_eff = m / 2, omega0^2 = Kn / m_eff, b = gamma / (2 m_eff),
+// spring-dashpot: m_eff = m / 2, omega0^2 = Kn / m_eff, b = gamma / (2 m_eff),
 // t_c = pi / sqrt(omega0^2 - b^2), e = exp(-b t_c).
 #include <gtest/gtest.h>
 
@@ -102,7 +102,7 @@ TEST(TwoSpheres, HeadOnContactTimeAndRestitutionMatchClosedForms) {
   const Closed c = closedForm(mat.kn, mat.gn, m);
   report("closed.tc", c.tc);
   report("closed.e", c.e);
-  EXPECT_NEAR(c.tc, 0.0163, 0.0001);  // physics.md's figures for the letter's numbers
+  EXPECT_NEAR(c.tc, 0.0163, 0.0001);  // the closed form at the letter's Kn, Gn and mass
   EXPECT_NEAR(c.e, 0.61, 0.01);
   const int Ns[] = {25, 50, 100, 200};
   const double T0 = 4 * c.tc / 25;
@@ -193,7 +193,7 @@ TEST(TwoSpheres, RestitutionParameterReproducesE) {
   const double m = test::sphereMass(0.5);
   const double gamma = gammaForRestitution(0.5, mat.kn, 0.5 * m);
   const Closed c = closedForm(mat.kn, gamma, m);
-  EXPECT_NEAR(c.e, 0.5, 1e-12);  // the formula of physics.md is self-consistent
+  EXPECT_NEAR(c.e, 0.5, 1e-12);  // the closed forms are self-consistent
   const double T0 = 4 * c.tc / 25;
   const Collision r50 = collide(c.tc / 50, T0, mat);
   const Collision r200 = collide(c.tc / 200, T0, mat);
