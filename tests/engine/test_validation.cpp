@@ -45,7 +45,7 @@ void construct(const SimulationConfig& cfg, const Sample& s = smallSample()) {
   Simulation sim(s, cfg);
 }
 
-// Proves: every bad parameter of the engine's documented ranges throws InvalidParameter at construction,
+// Proves: a parameter outside its documented range throws InvalidParameter at construction,
 // and the message contains the parameter's name and the word "accepted" with the range.
 TEST(Validation, BadParametersThrowNamingTheParameter) {
   struct Case {
