@@ -29,7 +29,7 @@ class FitsPanel : public QObject {
   Q_OBJECT
 
  public:
-  FitsPanel(HeavyPacer* pacer, QObject* parent = nullptr);
+  explicit FitsPanel(HeavyPacer* pacer, QObject* parent = nullptr);
 
   /// The pages, for the window's tabs (unparented until added).
   QWidget* histogramsPage() const;
