@@ -14,8 +14,6 @@ namespace elaston {
 /// Contact law: F = Kn delta - Gn v_n along the normal (unclamped, as in the letter and LAMMPS
 /// gran/hooke), plus, when mu > 0, a tangential spring Kt xi with Coulomb limit mu |Fn|.
 struct Material {
-  /// The normal contact law, chosen once for a run; only Linear is implemented (Hertz is refused).
-  ContactLawKind law = ContactLawKind::Linear;
   double kn = 1e4;   ///< normal stiffness, (0, inf)
   double gn = 16.0;  ///< absolute normal dashpot (force per velocity), [0, inf); ignored when restitution > 0
   double restitution = 0;  ///< if in (0, 1]: derive gn for this sphere-sphere restitution (equal spheres)
@@ -24,6 +22,9 @@ struct Material {
   double ktOverKn = 2.0 / 7.0;  ///< tangential stiffness ratio, (0, inf); used only when mu > 0
   double gtOverGn = 0.0;        ///< tangential dashpot ratio, [0, inf); used only when mu > 0
   double wallKn = 0.0;          ///< sphere-wall stiffness; 0 means "same as kn"; [0, inf)
+  /// The normal contact law, chosen once for a run; only Linear is implemented (Hertz is refused).
+  /// Last, so that the fields before it keep their positions in aggregate initialisers.
+  ContactLawKind law = ContactLawKind::Linear;
   void validate() const;
 };
 
