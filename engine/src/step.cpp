@@ -30,8 +30,8 @@ void Simulation::computeForces_(bool book) {
   s_.walls.dashForce = sums[0].wall.dashForce;
 }
 
-// The contact-force stage: pair forces split into fixed lanes. Lane 0 adds into the state's arrays, lane k into its
-// own buffers; the buffers are summed per sphere in lane order (deterministic for a lane count).
+// The contact-force stage: pair forces split into fixed lanes. Lane 0 adds into the state's arrays, lane k
+// into its own buffers; the buffers are summed per sphere in lane order (deterministic for a lane count).
 void Simulation::pairStage_(bool advance) {
   Impl& I = *impl_;
   I.cp.dt = s_.dt;
