@@ -106,6 +106,9 @@ const EnumNames<Relaxation> kRelaxation{{{Relaxation::Fire, "fire"},
                                          {Relaxation::Fire2, "fire2"}}};
 const EnumNames<WallMode> kWallMode{
     {{WallMode::StressControlled, "stress"}, {WallMode::Fixed, "fixed"}, {WallMode::None, "none"}}};
+// The contact laws a run may choose (the engine's seam: engine/src/contact_laws.h); Hertz is named by the
+// engine but not implemented yet, so it is not offered here.
+const EnumNames<ContactLawKind> kContactLaw{{{ContactLawKind::Linear, "linear"}}};
 const EnumNames<Polydispersity> kPoly{{{Polydispersity::None, "none"},
                                        {Polydispersity::Uniform, "uniform"},
                                        {Polydispersity::Lognormal, "lognormal"}}};
@@ -185,6 +188,9 @@ const std::vector<Field>& registry() {
     f.push_back(EL_NUM("material.gtOverGn", config.material.gtOverGn, "[0, inf)", "Gt / Gn (friction only)"));
     f.push_back(
         EL_NUM("material.wallKn", config.material.wallKn, "[0, inf)", "sphere-wall stiffness; 0 = kn"));
+    f.push_back(enumField<ContactLawKind>(
+        "material.law", "contact law (linear: F = Kn overlap - Gn v_n, E = 1/2 Kn overlap^2)", kContactLaw,
+        [](Experiment& e) -> ContactLawKind& { return e.config.material.law; }));
     // walls
     f.push_back(enumField<WallMode>("walls.mode", "wall control", kWallMode,
                                     [](Experiment& e) -> WallMode& { return e.config.walls.mode; }));
@@ -391,7 +397,12 @@ namespace {
 std::string valueText(const QJsonValue& v) {
   if (v.isDouble()) return text::format("%g", v.toDouble());
   if (v.isBool()) return v.toBool() ? "true" : "false";
-  if (v.isString()) return "\"" + v.toString().toStdString() + "\"";
+  if (v.isString()) {
+    std::string quoted = v.toString().toStdString();
+    quoted.insert(quoted.begin(), '"');
+    quoted.push_back('"');
+    return quoted;
+  }
   return QJsonDocument(v.toArray()).toJson(QJsonDocument::Compact).toStdString();
 }
 }  // namespace

@@ -8,7 +8,7 @@
 // Throughput is measured on relaxed packings (the state a long run spends most steps in), frictionless
 // and frictional (mu = 0.5), with one lane on one thread and two lanes on two threads. The LAMMPS
 // figure quoted for comparison (gran/hooke, 1000-sphere thinned HCP box with walls, one thread, this
-// kind of machine) is 0.18 us per particle-step; bench/peers (issue 6) measures LAMMPS itself.
+// kind of machine) is 0.18 us per particle-step; bench/peers measures LAMMPS itself on the same packings.
 #include <chrono>
 #include <cmath>
 #include <cstdio>

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <vector>
 
+#include "elaston/contact_law.h"
 #include "elaston/params.h"
 
 namespace elaston::pipeline::fields {
@@ -22,6 +23,8 @@ inline const char* wallModeName(WallMode m) {
   }
   return "?";
 }
+
+constexpr std::array<ContactLawKind, 2> kContactLaws = {ContactLawKind::Linear, ContactLawKind::Hertz};
 
 constexpr std::array<WallMode, 3> kWallModes = {WallMode::StressControlled, WallMode::Fixed, WallMode::None};
 
@@ -50,6 +53,7 @@ void materialFields(M& m, V& v) {
   v("ktOverKn", m.ktOverKn);
   v("gtOverGn", m.gtOverGn);
   v("wallKn", m.wallKn);
+  v("law", m.law);
 }
 
 template <class W, class V>

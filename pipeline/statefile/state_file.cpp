@@ -55,6 +55,7 @@ struct AttrWriter {
   void operator()(const char* n, const Vec3& v) { putAttrArray(o, n, &v.x, 3); }
   void operator()(const char* n, WallMode v) { putString(o, n, wallModeName(v), text); }
   void operator()(const char* n, Relaxation v) { putString(o, n, relaxationName(v), text); }
+  void operator()(const char* n, ContactLawKind v) { putString(o, n, contactLawName(v), text); }
 };
 
 // ---------------------------------------------------------------------------------------------------
@@ -161,6 +162,12 @@ struct AttrReader {
   }
   void operator()(const char* k, Relaxation& v) {
     v = parseEnum(n.string(k), relaxationMethods(), relaxationName, "attribute " + n.attrWhere(k));
+  }
+  // A file written before the contact law was recorded ran the linear law, the only one then.
+  void operator()(const char* k, ContactLawKind& v) {
+    v = n.hasAttribute(k)
+            ? parseEnum(n.string(k), kContactLaws, contactLawName, "attribute " + n.attrWhere(k))
+            : ContactLawKind::Linear;
   }
 };
 

@@ -112,6 +112,7 @@ inline void expectSameConfig(const SimulationConfig& a, const SimulationConfig& 
   ELASTON_SAME(material.ktOverKn);
   ELASTON_SAME(material.gtOverGn);
   ELASTON_SAME(material.wallKn);
+  ELASTON_SAME(material.law);
   ELASTON_SAME(walls.mode);
   ELASTON_SAME(walls.stress);
   ELASTON_SAME(walls.rampTime);

@@ -160,6 +160,24 @@ TEST_F(BadFiles, MissingAttribute) {
   expectRefused({"missing attribute 'kn' of /config/material"});
 }
 
+// Proves: the contact law is recorded with the material and a name the program does not know is refused,
+// naming the attribute and the accepted laws (it is read before the text checksum is compared).
+TEST_F(BadFiles, UnknownContactLaw) {
+  {
+    H5::Exception::dontPrint();
+    H5::H5File f(path_, H5F_ACC_RDONLY);
+    const H5::Attribute a = f.openGroup("config/material").openAttribute("law");
+    std::string v;
+    a.read(a.getStrType(), v);
+    EXPECT_EQ(v, "linear");
+  }
+  edit([](H5::H5File& f) {
+    H5::Group g = f.openGroup("config/material");
+    setString(g, "law", "quadratic");
+  });
+  expectRefused({"'law' of /config/material", "'quadratic' is not one of: linear, hertz"});
+}
+
 // Proves: with mu > 0 the friction arrays are required: a frictional file without angular velocities
 // or without the contact history is refused, naming the dataset.
 TEST_F(BadFiles, MissingFrictionArrays) {

@@ -250,13 +250,13 @@ constexpr std::size_t fieldCount() {
 // Proves: the engine's serialised structs have exactly the fields state_file.cpp writes and reads.
 TEST(StateFileGuard, EngineStructsHaveOnlyTheSerialisedFields) {
   static_assert(fieldCount<Vec3>() == 3, "the field counter works");
-  ELASTON_GUARD(SimulationConfig, 368, 5);
-  ELASTON_GUARD(Material, 64, 8);
+  ELASTON_GUARD(SimulationConfig, 376, 5);
+  ELASTON_GUARD(Material, 72, 9);
   ELASTON_GUARD(WallControl, 64, 6);
   ELASTON_GUARD(RelaxationParams, 128, 16);
   ELASTON_GUARD(Tolerances, 40, 5);
   ELASTON_GUARD(IntegrationParams, 72, 8);
-  ELASTON_GUARD(State, 1496, 25);
+  ELASTON_GUARD(State, 1504, 25);
   ELASTON_GUARD(NeighborList, 296, 7);
   ELASTON_GUARD(WallState, 272, 7);
   ELASTON_GUARD(FireState, 24, 3);
