@@ -17,6 +17,8 @@
 #include "pipeline/files.h"
 #include "pipeline/sample_run.h"
 #include "pipeline/sweep.h"
+#include "window/fits_panel.h"
+#include "window/heavy_pacer.h"
 #include "workbench_fixture.h"
 
 using namespace elaston;
@@ -151,4 +153,35 @@ TEST(WorkbenchStart, OnAStateFileShowsThatSamplesFitsAtOnce) {
       << statusBeta(*w).toStdString();
   EXPECT_TRUE(w->controlPanel()->sampleLabel()->text().contains(QStringLiteral("p01_s01")));
   w->close();
+}
+
+// The fit thread can finish a small sample's fits before the GUI thread has taken that sample's frame
+// (it was busy drawing the sample before: the start-up sample, under a sanitizer or on a slow machine).
+// Those fits wait for their frame: a stopped sample sends no second frame, so dropping them left its
+// charts empty for good. Fits of a sample already replaced are still dropped.
+TEST(FitsPanelOrder, FitsThatArriveBeforeTheirFrameAreShownWhenItComes) {
+  HeavyPacer pacer;
+  FitsPanel panel(&pacer);
+  panel.startSample(1, true);
+  auto fitsOf = [](std::uint64_t generation) {
+    auto f = std::make_shared<LiveFits>();
+    f->generation = generation;
+    return std::shared_ptr<const LiveFits>(std::move(f));
+  };
+  panel.offer(fitsOf(2));  // the frame of sample 2 is not shown yet
+  QTest::qWait(400);
+  EXPECT_FALSE(panel.shownFits()) << "fits shown for a sample whose frame has not come";
+  panel.startSample(2, true);
+  EXPECT_TRUE(QTest::qWaitFor([&] { return panel.shownFits() && panel.shownFits()->generation == 2; }, 5000))
+      << "the early fits of sample 2 were lost when its frame came";
+  panel.offer(fitsOf(1));  // of a sample since replaced
+  QTest::qWait(400);
+  EXPECT_EQ(panel.shownFits()->generation, 2u);
+  panel.startSample(3, true);
+  panel.offer(fitsOf(2));
+  QTest::qWait(400);
+  EXPECT_EQ(panel.shownFits()->generation, 2u) << "fits of a replaced sample went on sample 3's charts";
+  panel.startSample(4, true);  // early fits are kept only for the sample they belong to
+  QTest::qWait(400);
+  EXPECT_EQ(panel.shownFits()->generation, 2u);
 }

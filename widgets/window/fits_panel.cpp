@@ -98,6 +98,11 @@ QWidget* FitsPanel::fitsPage() const {
 bool FitsPanel::startSample(std::uint64_t generation, bool newSample) {
   haveSample_ = true;
   generation_ = generation;
+  if (fitsEarly_ && fitsEarly_->generation == generation) {
+    fitsPending_ = std::move(fitsEarly_);
+    scheduleFits();
+  }
+  fitsEarly_.reset();
   if (!newSample || (fits_ && fits_->generation == generation)) return false;
   energyChart_->clearCurves();
   forceChart_->clearCurves();
@@ -109,8 +114,12 @@ bool FitsPanel::startSample(std::uint64_t generation, bool newSample) {
 }
 
 void FitsPanel::offer(std::shared_ptr<const LiveFits> fits) {
-  if (!haveSample_ || fits->generation != generation_) return;  // of a sample since replaced
-  fitsPending_ = std::move(fits);                               // a newer result replaces one not yet shown
+  if (!haveSample_ || fits->generation != generation_) {
+    // Of a sample since replaced, or of one whose frame is still to come (generations only grow).
+    if (!haveSample_ || fits->generation > generation_) fitsEarly_ = std::move(fits);
+    return;
+  }
+  fitsPending_ = std::move(fits);  // a newer result replaces one not yet shown
   scheduleFits();
 }
 

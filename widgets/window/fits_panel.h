@@ -45,7 +45,7 @@ class FitsPanel : public QObject {
   /// the fits shown are of it already. Returns true when they were emptied.
   bool startSample(std::uint64_t generation, bool newSample);
   /// Fits of the worker: put on screen when the pacing allows (a newer result replaces one not yet shown);
-  /// fits of a sample since replaced are dropped.
+  /// fits of a sample since replaced are dropped, those of a sample whose frame is still to come wait for it.
   void offer(std::shared_ptr<const LiveFits> fits);
   /// The 3D view's picture is on screen: fits waiting for it may go.
   void onPictureShown();
@@ -67,6 +67,10 @@ class FitsPanel : public QObject {
   std::shared_ptr<const LiveFits> fits_;
   QTimer* fitsTimer_ = nullptr;
   std::shared_ptr<const LiveFits> fitsPending_;
+  /// Fits of a sample whose first frame is not shown yet: the fit thread can finish a small sample's fits
+  /// before the GUI thread takes its frame (busy drawing the sample before), and a stopped sample sends
+  /// no second frame, so they wait here for startSample() instead of being dropped.
+  std::shared_ptr<const LiveFits> fitsEarly_;
 
   charts::HistogramChart *energyChart_ = nullptr, *forceChart_ = nullptr;
   charts::FitTable *energyTable_ = nullptr, *forceTable_ = nullptr;
