@@ -92,6 +92,19 @@ bool wantsHelp(const std::vector<Arg>& args) {
   return args.size() == 1 && args[0].name == "--help";
 }
 
+bool takeStudyOption(const Arg& o, std::string& presetName, std::vector<std::string>& sets,
+                     std::string& outDir) {
+  if (o.name == "--preset")
+    presetName = o.value;
+  else if (o.name == "--set")
+    sets.push_back(o.value);
+  else if (o.name == "--out")
+    outDir = o.value;
+  else
+    return false;
+  return true;
+}
+
 double positiveNumber(const std::string& option, const std::string& v) {
   const auto x = text::parseDouble(v);
   if (!x) throw UsageError(option + " " + v + " is not a number: accepted a number in (0, inf), e.g. 2.5e4");

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "pipeline/experiment.h"
-#include "program/cli.h"
 #include "pipeline/statefile/state_file.h"
+#include "program/cli.h"
 
 namespace elaston::cli {
 
@@ -49,6 +49,10 @@ std::vector<Arg> readArgs(const std::string& command, const std::vector<std::str
                           const std::vector<OptionSpec>& specs);
 /// True if readArgs found --help.
 bool wantsHelp(const std::vector<Arg>& args);
+/// The options every study command shares: --preset NAME, --set key=value (repeated), --out DIR. Takes `o`
+/// into the one it is and returns true; false for any other option.
+bool takeStudyOption(const Arg& o, std::string& presetName, std::vector<std::string>& sets,
+                     std::string& outDir);
 
 /// A number in (0, inf) for `option` (C notation whatever the locale); UsageError otherwise.
 double positiveNumber(const std::string& option, const std::string& value);

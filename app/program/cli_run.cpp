@@ -178,13 +178,8 @@ int runStudyCommand(const std::vector<std::string>& a, const Services& sv, std::
     return kExitOk;
   }
   for (const Arg& o : args) {
-    if (o.name == "--preset") {
-      presetName = o.value;
-    } else if (o.name == "--set") {
-      sets.push_back(o.value);
-    } else if (o.name == "--out") {
-      outDir = o.value;
-    } else if (o.name == "--jobs") {
+    if (takeStudyOption(o, presetName, sets, outDir)) continue;
+    if (o.name == "--jobs") {
       jobs = parseJobs(o.value);
     } else if (o.name == "--shard") {
       shard = parseShard(o.value);

@@ -46,13 +46,8 @@ int speedStudyCommand(const std::vector<std::string>& a, std::ostream& out, std:
     return kExitOk;
   }
   for (const Arg& o : args) {
-    if (o.name == "--preset") {
-      presetName = o.value;
-    } else if (o.name == "--set") {
-      sets.push_back(o.value);
-    } else if (o.name == "--out") {
-      outDir = o.value;
-    } else if (o.name == "--pressure") {
+    if (takeStudyOption(o, presetName, sets, outDir)) continue;
+    if (o.name == "--pressure") {
       so.pressure = positiveNumber("--pressure", o.value);
     } else if (o.name == "--samples") {
       so.samples = static_cast<int>(integerIn("--samples", o.value, 1, 1000));

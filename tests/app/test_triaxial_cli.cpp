@@ -10,11 +10,9 @@
 // run's stopping check used the predicted ones): at rest they differ by well under 1e-4 of the stress,
 // which is added to the 1%.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "app_test_support.h"
@@ -28,24 +26,6 @@ using namespace elaston::pipeline;
 using elaston::testing::TempDir;
 
 namespace {
-
-struct Result {
-  int status = -1;
-  std::string output;
-};
-
-Result runElaston(const std::string& args) {
-  const std::string cmd = std::string(ELASTON_BIN) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-  return r;
-}
 
 double number(const std::vector<std::string>& row, const CsvTable& t, const char* column) {
   const int c = t.column(column);
@@ -64,7 +44,7 @@ const char* const kAxis[3] = {"x", "y", "z"};
 // engine's (tangential forces included) on the state read back from state.h5.
 void checkTriaxialRun(const std::string& extra, bool lwFromFile) {
   TempDir d("triaxial");
-  const Result r = runElaston(
+  const elaston::testing::Result r = elaston::testing::run(
       "run --preset quick --set 'walls.stressRatio=[1,2,3]' --set 'sweep.pressures=[10]' --set "
       "sweep.samples=2 " +
       extra +
