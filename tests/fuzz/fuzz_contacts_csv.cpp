@@ -26,13 +26,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const PipelineError&) {
     return 0;
   }
-  if (c.energies.empty()) elaston::fuzz::fail("accepted with no contacts");
-  if (!c.forces.empty() && c.forces.size() != c.energies.size())
-    elaston::fuzz::fail("forces and energies of different counts");
+  ELASTON_FUZZ_ASSERT(!c.energies.empty(), "accepted with no contacts");
+  ELASTON_FUZZ_ASSERT(c.forces.empty() || c.forces.size() == c.energies.size(),
+                      "forces and energies of different counts");
   for (double x : c.energies)
-    if (!std::isfinite(x) || x < 0) elaston::fuzz::fail("an energy that is negative or not finite");
+    ELASTON_FUZZ_ASSERT(std::isfinite(x) && x >= 0, "an energy that is negative or not finite");
   for (double x : c.forces)
-    if (!std::isfinite(x) || x < 0) elaston::fuzz::fail("a force that is negative or not finite");
+    ELASTON_FUZZ_ASSERT(std::isfinite(x) && x >= 0, "a force that is negative or not finite");
   double kn = o.kn;
   if (!std::isfinite(kn)) c.forces.clear(), kn = 1.0;
   try {

@@ -21,8 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string json = toJson(e);
   try {
     e.validate();
-    if (toJson(parseExperiment(json, Experiment{}, "toJson")) != json)
-      elaston::fuzz::fail("toJson does not read back to the same experiment:\n" + json);
+    ELASTON_FUZZ_ASSERT(toJson(parseExperiment(json, Experiment{}, "toJson")) == json,
+                        "toJson does not read back to the same experiment:\n" + json);
   } catch (const PipelineError& err) {
     elaston::fuzz::fail(std::string("an accepted experiment is refused on its own toJson: ") + err.what());
   }

@@ -24,14 +24,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
       applySetting(e, assignment);
     } catch (const PipelineError&) {
-      if (toJson(e) != before) elaston::fuzz::fail("a refused --set changed the experiment: " + assignment);
+      ELASTON_FUZZ_ASSERT(toJson(e) == before, "a refused --set changed the experiment: " + assignment);
       continue;
     }
     const std::string json = toJson(e);
     try {
       e.validate();
-      if (toJson(parseExperiment(json, Experiment{}, "toJson")) != json)
-        elaston::fuzz::fail("after --set " + assignment + " toJson does not read back:\n" + json);
+      ELASTON_FUZZ_ASSERT(toJson(parseExperiment(json, Experiment{}, "toJson")) == json,
+                          "after --set " + assignment + " toJson does not read back:\n" + json);
     } catch (const PipelineError& err) {
       elaston::fuzz::fail("after --set " + assignment + " the experiment is refused: " + err.what());
     }

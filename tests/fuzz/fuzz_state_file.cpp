@@ -28,7 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Files, groups, datasets and attributes (not datatypes: the HDF5 C++ library keeps its predefined
   // types open for the life of the process).
   const unsigned types = H5F_OBJ_FILE | H5F_OBJ_GROUP | H5F_OBJ_DATASET | H5F_OBJ_ATTR;
-  if (const auto open = H5Fget_obj_count(H5F_OBJ_ALL, types); open != 0)
-    elaston::fuzz::fail(std::to_string(open) + " HDF5 objects left open by readStateFile");
+  const auto open = H5Fget_obj_count(H5F_OBJ_ALL, types);
+  ELASTON_FUZZ_ASSERT(open == 0, std::to_string(open) + " HDF5 objects left open by readStateFile");
   return 0;
 }

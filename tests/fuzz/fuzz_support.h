@@ -47,3 +47,10 @@ inline std::string writeInput(const std::string& name, const std::uint8_t* data,
 }
 
 }  // namespace elaston::fuzz
+
+/// A property every accepted input must have: when `condition` is false the input is kept as a crash, with
+/// the condition and `what` (evaluated only then) in the report.
+#define ELASTON_FUZZ_ASSERT(condition, what)                                          \
+  do {                                                                                \
+    if (!(condition)) ::elaston::fuzz::fail(std::string(#condition) + ": " + (what)); \
+  } while (false)
